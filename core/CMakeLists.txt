@@ -1,0 +1,19 @@
+# motionstyle_core: the library. No HTTP in it; core/motion knows nothing of networks.
+add_library(motionstyle_core
+  motion/body_joints.cpp
+  motion/bvh_reader.cpp
+  motion/bvh_writer.cpp
+  motion/clip.cpp
+  motion/contacts.cpp
+  motion/features.cpp
+  motion/kinematics.cpp
+  motion/local_frame.cpp
+  motion/mirror.cpp
+  motion/resample.cpp
+  motion/rotation.cpp
+  motion/skeleton.cpp
+  motion/windows.cpp
+)
+target_include_directories(motionstyle_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(motionstyle_core PUBLIC Threads::Threads)
+motionstyle_warnings(motionstyle_core)

@@ -1,0 +1,31 @@
+// Foot contact labels from ankle and toe height and speed.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/motion/body_joints.h"
+#include "core/motion/kinematics.h"
+
+namespace motionstyle {
+
+// Chosen on the Bandai-Namco data (docs/contacts.md): a planted joint sits within ~1 cm of the
+// clip's floor and moves under ~0.5 cm per frame (15 cm/s); a swinging foot is 5+ cm up or
+// moves 60+ cm/s. The thresholds sit between, nearer the planted side.
+struct ContactThresholds {
+  double height_cm = 3.0;           // Above the clip's floor for that joint.
+  double speed_cm_per_s = 30.0;     // Joint speed in the world.
+  double floor_percentile = 0.05;   // The floor: this low percentile of the joint's height.
+};
+
+// Per frame, {left, right}: 1 when the foot touches the ground, else 0.
+using ContactLabels = std::vector<std::array<uint8_t, 2>>;
+
+// A foot touches when its ankle or its toe is both low and slow. Each joint's floor is the
+// clip's low percentile of that joint's height over both feet, so rigs with different ankle
+// heights and clips on raised floors need no tuning.
+ContactLabels detect_contacts(const GlobalPoses& poses, const BodyJoints& body,
+                              double frame_time, const ContactThresholds& thresholds = {});
+
+}  // namespace motionstyle

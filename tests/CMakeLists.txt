@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(motionstyle_tests
+  core/motion/bvh_reader_test.cpp
+  core/motion/bvh_writer_test.cpp
+  core/motion/contacts_test.cpp
+  core/motion/features_test.cpp
+  core/motion/kinematics_test.cpp
+  core/motion/local_frame_test.cpp
+  core/motion/mirror_test.cpp
+  core/motion/resample_test.cpp
+  core/motion/rotation_test.cpp
+  core/motion/skeleton_test.cpp
+  core/motion/windows_test.cpp
+)
+target_link_libraries(motionstyle_tests PRIVATE motionstyle_core GTest::gtest GTest::gtest_main)
+target_include_directories(motionstyle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(motionstyle_tests PRIVATE
+  MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+motionstyle_warnings(motionstyle_tests)
+gtest_discover_tests(motionstyle_tests DISCOVERY_TIMEOUT 60)

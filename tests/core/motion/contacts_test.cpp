@@ -1,0 +1,79 @@
+#include "core/motion/contacts.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/motion/resample.h"
+#include "test_support.h"
+
+namespace motionstyle {
+namespace {
+
+ContactLabels contacts_of(const Clip& clip) {
+  const GlobalPoses poses = forward_kinematics(clip);
+  return detect_contacts(poses, BodyJoints::Resolve(*clip.skeleton).value(), clip.frame_time);
+}
+
+// The frames where a foot touches down (0 -> 1).
+std::vector<int> touch_downs(const ContactLabels& labels, int foot) {
+  std::vector<int> out;
+  for (size_t f = 1; f < labels.size(); ++f) {
+    if (!labels[f - 1][foot] && labels[f][foot]) out.push_back(static_cast<int>(f));
+  }
+  return out;
+}
+
+TEST(Contacts, AlternateWithTheGaitOnWalkingClips) {
+  for (const char* name : {"dataset-2_walk_normal_001", "dataset-2_walk_elderly_002",
+                           "dataset-2_walk_youthful_007", "dataset-2_walk_masculine_003",
+                           "dataset-2_run_elderly_004"}) {
+    const ContactLabels labels = contacts_of(testing::load_sample(name));
+    std::vector<std::pair<int, int>> steps;  // (frame, foot)
+    for (int foot = 0; foot < 2; ++foot) {
+      for (int f : touch_downs(labels, foot)) steps.emplace_back(f, foot);
+    }
+    std::sort(steps.begin(), steps.end());
+    ASSERT_GE(steps.size(), 4u) << name;
+    for (size_t i = 1; i < steps.size(); ++i) {
+      EXPECT_NE(steps[i].second, steps[i - 1].second)
+          << name << ": two touch-downs of the same foot in a row at frame " << steps[i].first;
+    }
+  }
+}
+
+TEST(Contacts, StandingClipKeepsBothFeetDown) {
+  const ContactLabels labels = contacts_of(testing::load_sample("dataset-2_wave-both-hands_feminine_005"));
+  int both = 0;
+  for (const auto& c : labels) both += c[0] && c[1];
+  EXPECT_GT(both, 0.9 * labels.size());
+}
+
+TEST(Contacts, RunningHasFlightPhases) {
+  const ContactLabels labels = contacts_of(testing::load_sample("dataset-2_run_active_003"));
+  int airborne = 0, double_support = 0;
+  for (const auto& c : labels) {
+    airborne += !c[0] && !c[1];
+    double_support += c[0] && c[1];
+  }
+  EXPECT_GT(airborne, 0.3 * labels.size());
+  EXPECT_EQ(double_support, 0);
+}
+
+TEST(Contacts, ThresholdsAreRateIndependent) {
+  // The same walk resampled to 60 fps touches the ground for the same share of the time.
+  const Clip clip = testing::load_sample("dataset-2_walk_normal_001");
+  const auto duty = [](const ContactLabels& labels) {
+    double down = 0;
+    for (const auto& c : labels) down += c[0] + c[1];
+    return down / (2.0 * labels.size());
+  };
+  const double at_30 = duty(contacts_of(clip));
+  const double at_60 = duty(contacts_of(resample(clip, 1.0 / 60.0)));
+  EXPECT_GT(at_30, 0.4);
+  EXPECT_LT(at_30, 0.8);
+  EXPECT_NEAR(at_60, at_30, 0.05);
+}
+
+}  // namespace
+}  // namespace motionstyle

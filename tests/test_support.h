@@ -1,0 +1,38 @@
+// Paths to the real fixtures the tests run on, and small helpers shared by the tests.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/motion/bvh.h"
+
+namespace motionstyle::testing {
+
+inline std::string source_path(const std::string& relative) {
+  return std::string(MOTIONSTYLE_SOURCE_DIR) + "/" + relative;
+}
+
+inline std::string sample_path(const std::string& name) {
+  return source_path("data/samples/" + name + ".bvh");
+}
+
+// Every sample clip's name (without .bvh).
+inline const std::vector<std::string>& sample_names() {
+  static const std::vector<std::string> kNames = {
+      "dataset-2_walk_normal_001",           "dataset-2_walk_elderly_002",
+      "dataset-2_walk_youthful_007",         "dataset-2_walk_masculine_003",
+      "dataset-2_run_active_003",            "dataset-2_run_elderly_004",
+      "dataset-2_walk-turn-left_exhausted_004", "dataset-2_walk-turn-right_feminine_002",
+      "dataset-2_wave-both-hands_feminine_005", "dataset-2_raise-up-left-hand_masculine_001"};
+  return kNames;
+}
+
+// Reads a sample clip; fails the calling test if it does not parse.
+inline Clip load_sample(const std::string& name) {
+  auto clip = read_bvh_file(sample_path(name));
+  if (!clip.ok()) throw std::runtime_error(clip.message());
+  return std::move(clip).value();
+}
+
+}  // namespace motionstyle::testing
