@@ -1,0 +1,14 @@
+find_package(nlohmann_json 3 REQUIRED)
+
+# The client's commands as a library, so that tests can call them in-process.
+add_library(motionstyle_client_lib
+  inspect.cpp
+  joint_map.cpp
+  svg_plot.cpp
+)
+target_link_libraries(motionstyle_client_lib PUBLIC motionstyle_core nlohmann_json::nlohmann_json)
+motionstyle_warnings(motionstyle_client_lib)
+
+add_executable(motionstyle main.cpp)
+target_link_libraries(motionstyle PRIVATE motionstyle_client_lib)
+motionstyle_warnings(motionstyle)

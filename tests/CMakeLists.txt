@@ -5,6 +5,7 @@ add_executable(motionstyle_tests
   core/motion/bvh_reader_test.cpp
   core/motion/bvh_writer_test.cpp
   core/motion/contacts_test.cpp
+  core/motion/feature_mirror_test.cpp
   core/motion/features_test.cpp
   core/motion/kinematics_test.cpp
   core/motion/local_frame_test.cpp
@@ -13,6 +14,8 @@ add_executable(motionstyle_tests
   core/motion/rotation_test.cpp
   core/motion/skeleton_test.cpp
   core/motion/windows_test.cpp
+  core/train/dataset_test.cpp
+  core/train/feature_cache_test.cpp
 )
 target_link_libraries(motionstyle_tests PRIVATE motionstyle_core GTest::gtest GTest::gtest_main)
 target_include_directories(motionstyle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

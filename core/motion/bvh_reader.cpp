@@ -62,6 +62,8 @@ class Cursor {
   int token_line_ = 1;
 };
 
+constexpr double kMaxMagnitude = 1e6;
+
 Status error_at(int line, const std::string& reason) {
   return Status::Error("line " + std::to_string(line) + ": " + reason);
 }
@@ -82,6 +84,8 @@ Status parse_number(std::string_view token, int line, double* out) {
     return error_at(line, quoted(token) + " is not a number");
   }
   if (!std::isfinite(*out)) return error_at(line, quoted(token) + " is not a finite number");
+  // A kilometre or a million degrees is no pose; such values would overflow kinematics.
+  if (std::fabs(*out) > kMaxMagnitude) return error_at(line, quoted(token) + " is out of range");
   return Status::Ok();
 }
 

@@ -17,8 +17,12 @@ void append_offset(std::string& out, const Vec3& v) {
 
 void append_value(std::string& out, double v) {
   char buffer[64];
-  // Six decimals: channel values come back within 5e-7 of what was written.
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, 6);
+  // Six decimals: channel values come back within 5e-7 of what was written. Huge magnitudes
+  // (which the reader refuses anyway) would not fit fixed notation, so they go out in full.
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, 6);
+  if (result.ec != std::errc()) {
+    result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 17);
+  }
   out.append(buffer, result.ptr);
 }
 

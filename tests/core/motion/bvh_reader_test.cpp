@@ -108,6 +108,7 @@ TEST(BvhReader, RejectsNonNumericAndNonFiniteValues) {
   expect_error(with_line(19, "1 2 3 nan 0 0 0 0 90"), "line 19: 'nan' is not a finite number");
   expect_error(with_line(20, "1 2 3 0 inf 0 0 0 0"), "line 20: 'inf' is not a finite number");
   expect_error(with_line(19, "1 2 3 0 1e999 0 0 0 90"), "line 19");
+  expect_error(with_line(19, "1 2 3 0 2.9e300 0 0 0 90"), "line 19: '2.9e300' is out of range");
   expect_error(with_line(4, "  OFFSET 0 zero 0"), "line 4: 'zero' is not a number");
 }
 

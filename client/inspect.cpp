@@ -1,0 +1,187 @@
+#include "client/inspect.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "client/joint_map.h"
+#include "client/svg_plot.h"
+#include "core/motion/bvh.h"
+#include "core/motion/kinematics.h"
+
+namespace motionstyle {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+int touch_downs(const ContactLabels& contacts, int foot) {
+  int n = 0;
+  for (size_t f = 1; f < contacts.size(); ++f) n += !contacts[f - 1][foot] && contacts[f][foot];
+  return n;
+}
+
+std::string percent(const ContactLabels& contacts, int foot) {
+  double down = 0;
+  for (const auto& c : contacts) down += c[foot];
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "%.0f%%", contacts.empty() ? 0 : 100 * down / contacts.size());
+  return buffer;
+}
+
+const char* kUsage =
+    "usage: motionstyle inspect CLIP.bvh [--json] [--plot OUT.svg] [--joint-map MAP.json]\n"
+    "  Summarises a clip: frames, rate, joints, hip path, foot contacts.\n"
+    "  --json        print the summary as JSON (frames, fps, joints, contacts per frame, ...)\n"
+    "  --plot FILE   write the paper's Fig. 2 for the clip: hip velocity and contact bars\n"
+    "  --joint-map F JSON object mapping model joint names to this rig's names\n";
+
+}  // namespace
+
+InspectReport inspect_clip(const std::string& file, const Clip& clip, const JointNameMap& names) {
+  InspectReport report;
+  report.file = file;
+  report.frames = clip.frames;
+  report.fps = clip.fps();
+  report.channels = clip.skeleton->channel_count();
+  for (const auto& joint : clip.skeleton->joints()) report.joints.push_back(joint.name);
+  for (const std::string& model_name : model_joint_names()) {
+    if (model_name == "joint_Root") continue;  // The scene root is optional.
+    const std::string_view user_name = names.user_name(model_name);
+    if (clip.skeleton->find(user_name) < 0) report.missing_joints.emplace_back(user_name);
+  }
+  if (!report.missing_joints.empty()) return report;
+
+  const BodyJoints body = BodyJoints::Resolve(*clip.skeleton, names).value();
+  const GlobalPoses poses = forward_kinematics(clip);
+  const RootTrajectory root = compute_root_trajectory(poses, body, clip.frame_time);
+  report.hip = compute_hip_velocity(poses, body, root);
+  report.contacts = detect_contacts(poses, body, clip.frame_time);
+  report.hip_height_cm = hip_height(*clip.skeleton, names).value();
+  double path = 0;
+  for (int f = 1; f < clip.frames; ++f) {
+    path += std::hypot(root.positions[f].x - root.positions[f - 1].x,
+                       root.positions[f].z - root.positions[f - 1].z);
+  }
+  report.path_length_cm = path;
+  report.turn_degrees = (root.yaw.back() - root.yaw.front()) * kRadToDeg;
+  report.mean_speed_cm_s = clip.frames > 1 ? path / ((clip.frames - 1) * clip.frame_time) : 0.0;
+  report.steps_left = touch_downs(report.contacts, 0);
+  report.steps_right = touch_downs(report.contacts, 1);
+  return report;
+}
+
+std::string report_text(const InspectReport& r) {
+  char line[512];
+  std::string out = r.file + "\n";
+  std::snprintf(line, sizeof line, "  %d frames at %.2f fps (%.2f s), %zu joints, %d channels\n",
+                r.frames, r.fps, r.frames / r.fps, r.joints.size(), r.channels);
+  out += line;
+  if (!r.missing_joints.empty()) {
+    out += "  not usable by the model: missing joints:";
+    for (const std::string& name : r.missing_joints) out += " " + name;
+    out += "\n  (a rig with other names can be mapped with --joint-map)\n";
+    return out;
+  }
+  std::snprintf(line, sizeof line, "  skeleton: has every model joint; straight-leg hip height %.1f cm\n",
+                *r.hip_height_cm);
+  out += line;
+  std::snprintf(line, sizeof line,
+                "  hips travel %.0f cm at %.0f cm/s on average, facing turns %+.0f degrees\n",
+                *r.path_length_cm, *r.mean_speed_cm_s, *r.turn_degrees);
+  out += line;
+  std::snprintf(line, sizeof line,
+                "  contacts: left foot down %s of frames (%d touch-downs), right %s (%d)\n",
+                percent(r.contacts, 0).c_str(), r.steps_left, percent(r.contacts, 1).c_str(),
+                r.steps_right);
+  out += line;
+  return out;
+}
+
+std::string report_json(const InspectReport& r) {
+  nlohmann::json j;
+  j["file"] = r.file;
+  j["frames"] = r.frames;
+  j["fps"] = r.fps;
+  j["duration_s"] = r.frames / r.fps;
+  j["channels"] = r.channels;
+  j["joints"] = r.joints;
+  j["missing_joints"] = r.missing_joints;
+  if (r.missing_joints.empty()) {
+    j["hip_height_cm"] = *r.hip_height_cm;
+    j["path_length_cm"] = *r.path_length_cm;
+    j["turn_degrees"] = *r.turn_degrees;
+    j["mean_speed_cm_s"] = *r.mean_speed_cm_s;
+    j["touch_downs"] = {{"left", r.steps_left}, {"right", r.steps_right}};
+    nlohmann::json contacts = nlohmann::json::array();
+    for (const auto& c : r.contacts) contacts.push_back({c[0], c[1]});
+    j["contacts"] = std::move(contacts);
+    nlohmann::json hip = nlohmann::json::array();
+    for (int f = 0; f < r.hip.frames(); ++f) {
+      const Vec3& v = r.hip.velocity[f];
+      hip.push_back({v.x, v.y, v.z, r.hip.yaw_rate[f]});
+    }
+    j["hip_velocity"] = std::move(hip);  // Per frame: x (left), y, z (forward) cm/frame, yaw rate.
+  } else {
+    j["contacts"] = nullptr;
+  }
+  return j.dump() + "\n";
+}
+
+int run_inspect(const std::vector<std::string>& args) {
+  std::string file, plot_path, map_path;
+  bool json = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--json") {
+      json = true;
+    } else if ((a == "--plot" || a == "--joint-map") && i + 1 < args.size()) {
+      (a == "--plot" ? plot_path : map_path) = args[++i];
+    } else if (a == "-h" || a == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else if (!a.empty() && a[0] != '-' && file.empty()) {
+      file = a;
+    } else {
+      std::cerr << "motionstyle inspect: unexpected argument '" << a << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (file.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  JointNameMap names;
+  if (!map_path.empty()) {
+    auto map = read_joint_map(map_path);
+    if (!map.ok()) {
+      std::cerr << "motionstyle inspect: " << map.message() << "\n";
+      return 1;
+    }
+    names = map.value();
+  }
+  auto clip = read_bvh_file(file);
+  if (!clip.ok()) {
+    std::cerr << "motionstyle inspect: " << clip.message() << "\n";
+    return 1;
+  }
+  const InspectReport report = inspect_clip(file, clip.value(), names);
+  std::cout << (json ? report_json(report) : report_text(report));
+  if (!plot_path.empty()) {
+    if (!report.missing_joints.empty()) {
+      std::cerr << "motionstyle inspect: cannot plot a clip that lacks model joints\n";
+      return 1;
+    }
+    HipContactPlot plot{file, clip.value().frame_time, report.hip, report.contacts};
+    std::ofstream out(plot_path);
+    out << render_hip_contact_svg(plot);
+    if (!out) {
+      std::cerr << "motionstyle inspect: cannot write " << plot_path << "\n";
+      return 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace motionstyle

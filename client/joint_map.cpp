@@ -1,0 +1,25 @@
+#include "client/joint_map.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace motionstyle {
+
+Result<JointNameMap> read_joint_map(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) return Status::Error("cannot open joint map " + path);
+  const nlohmann::json json = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
+  if (json.is_discarded() || !json.is_object()) {
+    return Status::Error(path + ": a joint map is a JSON object of model name -> rig name");
+  }
+  std::map<std::string, std::string> names;
+  for (const auto& [model_name, user_name] : json.items()) {
+    if (!user_name.is_string()) {
+      return Status::Error(path + ": the rig name for " + model_name + " is not a string");
+    }
+    names[model_name] = user_name.get<std::string>();
+  }
+  return JointNameMap(std::move(names));
+}
+
+}  // namespace motionstyle

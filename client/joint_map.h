@@ -1,0 +1,13 @@
+// Reading a user's joint-name mapping (model joint name -> their rig's name) from JSON.
+#pragma once
+
+#include <string>
+
+#include "core/motion/skeleton.h"
+
+namespace motionstyle {
+
+// The file holds one JSON object, e.g. {"Hips": "mixamorig:Hips", "Foot_L": "mixamorig:LeftFoot"}.
+Result<JointNameMap> read_joint_map(const std::string& path);
+
+}  // namespace motionstyle
