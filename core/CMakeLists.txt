@@ -21,3 +21,7 @@ add_library(motionstyle_core
 target_include_directories(motionstyle_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(motionstyle_core PUBLIC Threads::Threads)
 motionstyle_warnings(motionstyle_core)
+
+add_executable(motionstyle-train train/train_main.cpp)
+target_link_libraries(motionstyle-train PRIVATE motionstyle_core)
+motionstyle_warnings(motionstyle-train)

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs whatever Debian packages are missing, then configures and builds everything.
+# Safe to run again: it installs nothing that is there and rebuilds only what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# The stack (DESIGN.md section 1). OpenBLAS is what makes libtorch's CPU maths fast: without
+# it libtorch falls back to reference BLAS and runs about ten times slower.
+packages=(
+  cmake g++ make pkg-config xz-utils
+  libtorch-dev libopenblas0-pthread
+  libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+build_type=${MOTIONSTYLE_BUILD_TYPE:-Release}
+cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+cmake --build build -j"${MOTIONSTYLE_JOBS:-2}"
