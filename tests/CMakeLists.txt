@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(motionstyle_tests
+  client/inspect_test.cpp
   core/motion/bvh_reader_test.cpp
   core/motion/bvh_writer_test.cpp
   core/motion/contacts_test.cpp
@@ -17,7 +18,7 @@ add_executable(motionstyle_tests
   core/train/dataset_test.cpp
   core/train/feature_cache_test.cpp
 )
-target_link_libraries(motionstyle_tests PRIVATE motionstyle_core GTest::gtest GTest::gtest_main)
+target_link_libraries(motionstyle_tests PRIVATE motionstyle_client_lib GTest::gtest GTest::gtest_main)
 target_include_directories(motionstyle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motionstyle_tests PRIVATE
   MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
