@@ -6,7 +6,7 @@ add_library(motionstyle_client_lib
   joint_map.cpp
   svg_plot.cpp
 )
-target_link_libraries(motionstyle_client_lib PUBLIC motionstyle_core nlohmann_json::nlohmann_json)
+target_link_libraries(motionstyle_client_lib PUBLIC motionstyle_motion nlohmann_json::nlohmann_json)
 motionstyle_warnings(motionstyle_client_lib)
 
 add_executable(motionstyle main.cpp)

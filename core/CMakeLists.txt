@@ -1,5 +1,6 @@
-# motionstyle_core: the library. No HTTP in it; core/motion knows nothing of networks.
-add_library(motionstyle_core
+# The library, in two layers: motionstyle_motion (motion data, no networks, quick to build) and
+# motionstyle_core (adds the networks and training, on libtorch). Arrows point one way.
+add_library(motionstyle_motion
   motion/analysis.cpp
   motion/body_joints.cpp
   motion/bvh_reader.cpp
@@ -15,13 +16,41 @@ add_library(motionstyle_core
   motion/rotation.cpp
   motion/skeleton.cpp
   motion/windows.cpp
+  metrics/contact_metrics.cpp
+  metrics/foot_skating.cpp
+  metrics/frechet.cpp
   train/dataset.cpp
   train/feature_cache.cpp
 )
-target_include_directories(motionstyle_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(motionstyle_core PUBLIC Threads::Threads)
+target_include_directories(motionstyle_motion PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(motionstyle_motion PUBLIC Threads::Threads)
+motionstyle_warnings(motionstyle_motion)
+
+find_package(Torch REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(motionstyle_core
+  nn/checkpoint.cpp
+  nn/contact_net.cpp
+  nn/layers.cpp
+  nn/manifold.cpp
+  nn/model_bundle.cpp
+  nn/model_options.cpp
+  nn/style_classifier.cpp
+  nn/threads.cpp
+  train/model_report.cpp
+  train/model_trainers.cpp
+  train/trainer.cpp
+  train/training_set.cpp
+)
+target_link_libraries(motionstyle_core PUBLIC motionstyle_motion ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS}
+                      PRIVATE nlohmann_json::nlohmann_json)
+# libtorch's headers are not ours: no -Werror on their warnings.
+target_include_directories(motionstyle_core SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})
+target_precompile_headers(motionstyle_core PRIVATE nn/torch_pch.h)
 motionstyle_warnings(motionstyle_core)
 
 add_executable(motionstyle-train train/train_main.cpp)
 target_link_libraries(motionstyle-train PRIVATE motionstyle_core)
+target_precompile_headers(motionstyle-train PRIVATE nn/torch_pch.h)
 motionstyle_warnings(motionstyle-train)

@@ -3,6 +3,9 @@ include(GoogleTest)
 
 add_executable(motionstyle_tests
   client/inspect_test.cpp
+  core/metrics/contact_metrics_test.cpp
+  core/metrics/foot_skating_test.cpp
+  core/metrics/frechet_test.cpp
   core/motion/bvh_reader_test.cpp
   core/motion/bvh_writer_test.cpp
   core/motion/contacts_test.cpp
@@ -24,3 +27,17 @@ target_compile_definitions(motionstyle_tests PRIVATE
   MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 motionstyle_warnings(motionstyle_tests)
 gtest_discover_tests(motionstyle_tests DISCOVERY_TIMEOUT 60)
+
+# Tests of the networks and training: a separate binary so the motion tests build without
+# libtorch's headers.
+add_executable(motionstyle_nn_tests
+  core/nn/checkpoint_test.cpp
+  core/nn/model_bundle_test.cpp
+  core/train/training_test.cpp
+)
+target_link_libraries(motionstyle_nn_tests PRIVATE motionstyle_core GTest::gtest GTest::gtest_main)
+target_include_directories(motionstyle_nn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(motionstyle_nn_tests PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_precompile_headers(motionstyle_nn_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/nn/torch_pch.h)
+motionstyle_warnings(motionstyle_nn_tests)
+gtest_discover_tests(motionstyle_nn_tests DISCOVERY_TIMEOUT 120)

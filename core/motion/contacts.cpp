@@ -5,45 +5,58 @@
 namespace motionstyle {
 namespace {
 
-double percentile_height(const GlobalPoses& poses, int joint_a, int joint_b, double p) {
-  std::vector<double> heights;
-  heights.reserve(2 * poses.frames);
-  for (int f = 0; f < poses.frames; ++f) {
-    heights.push_back(poses.position(f, joint_a).y);
-    heights.push_back(poses.position(f, joint_b).y);
-  }
+// The low percentile of the heights of two joints (the two ankles, or the two toes).
+double floor_height(const std::vector<double>& a, const std::vector<double>& b, double p) {
+  std::vector<double> heights(a);
+  heights.insert(heights.end(), b.begin(), b.end());
+  if (heights.empty()) return 0;
   const size_t k = static_cast<size_t>(p * (heights.size() - 1));
   std::nth_element(heights.begin(), heights.begin() + k, heights.end());
   return heights[k];
 }
 
-double speed(const GlobalPoses& poses, int f, int joint, double frame_time) {
-  if (poses.frames < 2) return 0;
-  const int a = f > 0 ? f - 1 : 0;
-  const int b = f > 0 ? f : 1;
-  return length(poses.position(b, joint) - poses.position(a, joint)) / frame_time;
+}  // namespace
+
+FootJoints foot_joints_from_poses(const GlobalPoses& poses, const BodyJoints& body) {
+  const int joints[4] = {body.ankle_left, body.toe_left, body.ankle_right, body.toe_right};
+  FootJoints feet;
+  for (int k = 0; k < 4; ++k) {
+    feet.height[k].resize(poses.frames);
+    feet.speed[k].resize(poses.frames);
+    for (int f = 0; f < poses.frames; ++f) {
+      feet.height[k][f] = poses.position(f, joints[k]).y;
+      // Frame 0 takes frame 1's speed, as the velocity features do.
+      const int a = f > 0 ? f - 1 : 0;
+      const int b = f > 0 ? f : std::min(1, poses.frames - 1);
+      feet.speed[k][f] = length(poses.position(b, joints[k]) - poses.position(a, joints[k]));
+    }
+  }
+  return feet;
 }
 
-}  // namespace
+ContactLabels detect_contacts(const FootJoints& feet, double frame_time,
+                              const ContactThresholds& thresholds) {
+  const int frames = feet.frames();
+  ContactLabels labels(frames, {0, 0});
+  if (frames == 0) return labels;
+  const double ankle_floor = floor_height(feet.height[FootJoints::kAnkleLeft],
+                                          feet.height[FootJoints::kAnkleRight], thresholds.floor_percentile);
+  const double toe_floor = floor_height(feet.height[FootJoints::kToeLeft],
+                                        feet.height[FootJoints::kToeRight], thresholds.floor_percentile);
+  const double max_speed = thresholds.speed_cm_per_s * frame_time;  // cm per frame
+  const auto planted = [&](int joint, int f, double floor) {
+    return feet.height[joint][f] - floor < thresholds.height_cm && feet.speed[joint][f] < max_speed;
+  };
+  for (int f = 0; f < frames; ++f) {
+    labels[f][0] = planted(FootJoints::kAnkleLeft, f, ankle_floor) || planted(FootJoints::kToeLeft, f, toe_floor);
+    labels[f][1] = planted(FootJoints::kAnkleRight, f, ankle_floor) || planted(FootJoints::kToeRight, f, toe_floor);
+  }
+  return labels;
+}
 
 ContactLabels detect_contacts(const GlobalPoses& poses, const BodyJoints& body,
                               double frame_time, const ContactThresholds& thresholds) {
-  ContactLabels labels(poses.frames, {0, 0});
-  if (poses.frames == 0) return labels;
-  const double ankle_floor = percentile_height(poses, body.ankle_left, body.ankle_right,
-                                               thresholds.floor_percentile);
-  const double toe_floor =
-      percentile_height(poses, body.toe_left, body.toe_right, thresholds.floor_percentile);
-  const auto planted = [&](int f, int joint, double floor) {
-    return poses.position(f, joint).y - floor < thresholds.height_cm &&
-           speed(poses, f, joint, frame_time) < thresholds.speed_cm_per_s;
-  };
-  for (int f = 0; f < poses.frames; ++f) {
-    labels[f][0] = planted(f, body.ankle_left, ankle_floor) || planted(f, body.toe_left, toe_floor);
-    labels[f][1] =
-        planted(f, body.ankle_right, ankle_floor) || planted(f, body.toe_right, toe_floor);
-  }
-  return labels;
+  return detect_contacts(foot_joints_from_poses(poses, body), frame_time, thresholds);
 }
 
 }  // namespace motionstyle

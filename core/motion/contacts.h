@@ -22,6 +22,21 @@ struct ContactThresholds {
 // Per frame, {left, right}: 1 when the foot touches the ground, else 0.
 using ContactLabels = std::vector<std::array<uint8_t, 2>>;
 
+// Heights (cm, world y) and speeds (cm per frame) of the four foot joints, frame by frame:
+// what contact detection needs, from world poses or from pose features alike.
+struct FootJoints {
+  enum Joint { kAnkleLeft, kToeLeft, kAnkleRight, kToeRight };
+  std::vector<double> height[4];
+  std::vector<double> speed[4];
+
+  int frames() const { return static_cast<int>(height[0].size()); }
+};
+
+FootJoints foot_joints_from_poses(const GlobalPoses& poses, const BodyJoints& body);
+
+ContactLabels detect_contacts(const FootJoints& feet, double frame_time,
+                              const ContactThresholds& thresholds = {});
+
 // A foot touches when its ankle or its toe is both low and slow. Each joint's floor is the
 // clip's low percentile of that joint's height over both feet, so rigs with different ankle
 // heights and clips on raised floors need no tuning.

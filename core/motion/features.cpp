@@ -46,6 +46,27 @@ PoseFeatures compute_pose_features(const GlobalPoses& poses, const RootTrajector
   return out;
 }
 
+FootJoints foot_joints_from_features(const float* features, int frames) {
+  const auto& names = feature_joint_names();
+  const auto slot = [&](const char* name) {
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const int slots[4] = {slot("Foot_L"), slot("Toes_L"), slot("Foot_R"), slot("Toes_R")};
+  const int dimension = static_cast<int>(names.size()) * kFeaturesPerJoint;
+  FootJoints feet;
+  for (int k = 0; k < 4; ++k) {
+    feet.height[k].resize(frames);
+    feet.speed[k].resize(frames);
+    for (int f = 0; f < frames; ++f) {
+      // Local y is the height above the ground (the root is on it); velocity is in cm/frame.
+      const float* v = features + static_cast<size_t>(f) * dimension + slots[k] * kFeaturesPerJoint;
+      feet.height[k][f] = v[1];
+      feet.speed[k][f] = std::sqrt(double(v[9]) * v[9] + double(v[10]) * v[10] + double(v[11]) * v[11]);
+    }
+  }
+  return feet;
+}
+
 void NormalizationStats::accumulate(const float* values, int frames, int dimension) {
   if (sum_.empty()) {
     sum_.assign(dimension, 0.0);

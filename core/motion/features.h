@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/motion/contacts.h"
 #include "core/motion/kinematics.h"
 #include "core/motion/local_frame.h"
 
@@ -30,6 +31,10 @@ struct PoseFeatures {
 // Frame 0's velocity repeats frame 1's.
 PoseFeatures compute_pose_features(const GlobalPoses& poses, const RootTrajectory& root,
                                    const std::vector<int>& joints);
+
+// The foot joints' heights and speeds read back from (denormalised) features over
+// feature_joint_names(): for contacts and foot skating of generated motion.
+FootJoints foot_joints_from_features(const float* features, int frames);
 
 // Mean and standard deviation per feature dimension over a training set.
 class NormalizationStats {

@@ -8,15 +8,26 @@
 #include <vector>
 
 #include "core/train/feature_cache.h"
+#include "core/nn/model_bundle.h"
+#include "core/nn/threads.h"
+#include "core/train/model_report.h"
+#include "core/train/model_trainers.h"
 
 namespace motionstyle {
 namespace {
 
 const char* kUsage =
     "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
-    "  PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with the\n"
-    "  columns path, style, content. Writes the binary feature cache and reports how long\n"
-    "  it takes to load again.\n";
+    "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
+    "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
+    "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
+    "    the columns path, style, content. Writes the binary feature cache.\n"
+    "  MODEL: contact_net | style_classifier | manifold. Trains it on the cache's training\n"
+    "    split, resuming from DIR/MODEL.ckpt (default work dir: build/training) if present,\n"
+    "    and writes the finished model to --out (default models/default) with its validation\n"
+    "    metrics. Losses go to DIR/MODEL_loss.csv.\n"
+    "  report --models DIR --cache FILE [--samples N]: the model card's figures on the\n"
+    "    validation split, as JSON.\n";
 
 int run_cache(const std::vector<std::string>& args) {
   std::string data, out;
@@ -74,6 +85,104 @@ int run_cache(const std::vector<std::string>& args) {
   return 0;
 }
 
+int run_model(const std::string& model, const std::vector<std::string>& args) {
+  std::string cache_path;
+  TrainerOptions options;
+  options.work_dir = "build/training";
+  options.out_dir = "models/default";
+  int threads = 2;
+  double beta = 1e-3;
+  bool steps_given = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--cache" && has_value) cache_path = args[++i];
+    else if (a == "--work" && has_value) options.work_dir = args[++i];
+    else if (a == "--out" && has_value) options.out_dir = args[++i];
+    else if (a == "--steps" && has_value) { options.steps = std::stoll(args[++i]); steps_given = true; }
+    else if (a == "--batch" && has_value) options.batch = std::stoi(args[++i]);
+    else if (a == "--lr" && has_value) options.learning_rate = std::stod(args[++i]);
+    else if (a == "--seed" && has_value) options.seed = std::stoull(args[++i]);
+    else if (a == "--threads" && has_value) threads = std::stoi(args[++i]);
+    else if (a == "--beta" && has_value) beta = std::stod(args[++i]);
+    else {
+      std::cerr << "motionstyle-train " << model << ": unexpected argument '" << a << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (cache_path.empty()) {
+    std::cerr << "motionstyle-train " << model << ": --cache FILE is required\n" << kUsage;
+    return 2;
+  }
+  nn::configure_threads(threads);
+  auto cache = load_feature_cache(cache_path);
+  if (!cache.ok()) {
+    std::cerr << "motionstyle-train: " << cache.message() << "\n";
+    return 1;
+  }
+  const TrainingSet data(std::move(cache).value(), 60);
+  std::unique_ptr<ModelTrainer> trainer;
+  if (model == "contact_net") {
+    trainer = make_contact_net_trainer({});
+    if (!steps_given) options.steps = 6000;
+    options.batch = std::max(options.batch, 64);
+  } else if (model == "style_classifier") {
+    nn::StyleClassifierOptions o;
+    o.styles = static_cast<int64_t>(data.cache().styles.size());
+    trainer = make_style_classifier_trainer(o);
+    if (!steps_given) options.steps = 6000;
+  } else if (model == "manifold") {
+    trainer = make_manifold_trainer({}, beta);
+    if (!steps_given) options.steps = 30000;
+    options.learning_rate = std::min(options.learning_rate, 5e-4);
+  } else {
+    std::cerr << "motionstyle-train: unknown model '" << model << "'\n" << kUsage;
+    return 2;
+  }
+  std::fprintf(stderr, "%s: %zu training / %zu validation clips, %lld steps of %d windows, %d threads\n",
+               model.c_str(), data.clips(Split::kTrain).size(), data.clips(Split::kValidation).size(),
+               static_cast<long long>(options.steps), options.batch, threads);
+  auto metrics = run_training(*trainer, data, options);
+  if (!metrics.ok()) {
+    std::cerr << "motionstyle-train: " << metrics.message() << "\n";
+    return 1;
+  }
+  std::printf("%s: %s\n", model.c_str(), metrics.value().c_str());
+  return 0;
+}
+
+int run_report(const std::vector<std::string>& args) {
+  std::string models_dir = "models/default", cache_path;
+  ReportOptions options;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--models" && i + 1 < args.size()) models_dir = args[++i];
+    else if (args[i] == "--cache" && i + 1 < args.size()) cache_path = args[++i];
+    else if (args[i] == "--samples" && i + 1 < args.size()) options.prior_samples = std::stoi(args[++i]);
+    else {
+      std::cerr << "motionstyle-train report: unexpected argument '" << args[i] << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  nn::configure_threads(1);
+  auto models = nn::ModelBundle::Load(models_dir);
+  if (!models.ok()) {
+    std::cerr << "motionstyle-train: " << models.message() << "\n";
+    return 1;
+  }
+  auto cache = load_feature_cache(cache_path);
+  if (!cache.ok()) {
+    std::cerr << "motionstyle-train: " << cache.message() << "\n";
+    return 1;
+  }
+  if (cache.value().data_hash != models.value()->data_hash()) {
+    std::cerr << "motionstyle-train: the models were trained on other data than " << cache_path << "\n";
+    return 1;
+  }
+  const TrainingSet data(std::move(cache).value(), models.value()->window());
+  std::printf("%s\n", measure_models(*models.value(), data, options).c_str());
+  return 0;
+}
+
 }  // namespace
 }  // namespace motionstyle
 
@@ -81,6 +190,10 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + std::min(argc, 2), argv + argc);
   const std::string command = argc > 1 ? argv[1] : "";
   if (command == "cache") return motionstyle::run_cache(args);
+  if (command == "report") return motionstyle::run_report(args);
+  if (command == "contact_net" || command == "style_classifier" || command == "manifold") {
+    return motionstyle::run_model(command, args);
+  }
   if (command == "-h" || command == "--help") {
     std::cout << motionstyle::kUsage;
     return 0;

@@ -1,0 +1,71 @@
+#include "core/metrics/contact_metrics.h"
+
+#include <cstdlib>
+#include <vector>
+
+namespace motionstyle {
+namespace {
+
+struct Change {
+  int frame;
+  int foot;
+  bool touch_down;
+};
+
+std::vector<Change> changes_of(const ContactLabels& labels) {
+  std::vector<Change> out;
+  for (size_t f = 1; f < labels.size(); ++f) {
+    for (int foot = 0; foot < 2; ++foot) {
+      if (labels[f][foot] != labels[f - 1][foot]) {
+        out.push_back({static_cast<int>(f), foot, labels[f][foot] != 0});
+      }
+    }
+  }
+  return out;
+}
+
+// How many of `from` have a change of the same foot and kind within `tolerance` in `to`.
+long matched(const std::vector<Change>& from, const std::vector<Change>& to, int tolerance) {
+  long n = 0;
+  for (const Change& a : from) {
+    for (const Change& b : to) {
+      if (a.foot == b.foot && a.touch_down == b.touch_down && std::abs(a.frame - b.frame) <= tolerance) {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+ContactChangeCounts& ContactChangeCounts::operator+=(const ContactChangeCounts& o) {
+  predicted += o.predicted;
+  predicted_matched += o.predicted_matched;
+  truth += o.truth;
+  truth_matched += o.truth_matched;
+  return *this;
+}
+
+double ContactChangeCounts::precision() const {
+  return predicted == 0 ? (truth == 0 ? 1.0 : 0.0) : static_cast<double>(predicted_matched) / predicted;
+}
+
+double ContactChangeCounts::recall() const {
+  return truth == 0 ? 1.0 : static_cast<double>(truth_matched) / truth;
+}
+
+ContactChangeCounts count_contact_changes(const ContactLabels& predicted, const ContactLabels& truth,
+                                          int tolerance) {
+  const auto p = changes_of(predicted);
+  const auto t = changes_of(truth);
+  ContactChangeCounts c;
+  c.predicted = static_cast<long>(p.size());
+  c.truth = static_cast<long>(t.size());
+  c.predicted_matched = matched(p, t, tolerance);
+  c.truth_matched = matched(t, p, tolerance);
+  return c;
+}
+
+}  // namespace motionstyle

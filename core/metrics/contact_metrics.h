@@ -1,0 +1,31 @@
+// Contact precision and recall (the paper's §5.1): do a motion's touch-downs and lift-offs
+// happen when they should?
+#pragma once
+
+#include "core/motion/contacts.h"
+
+namespace motionstyle {
+
+// Contact changes are matched within this many frames (0.1 s at 30 fps): about the blur of
+// the contact labels themselves at heel strike and toe-off (docs/contacts.md).
+constexpr int kContactChangeTolerance = 3;
+
+// Counts, so that scores can be summed over many clips before dividing.
+struct ContactChangeCounts {
+  long predicted = 0;          // Contact changes (touch-down or lift-off, per foot) predicted.
+  long predicted_matched = 0;  // ...of which a true change of the same kind and foot is near.
+  long truth = 0;              // True contact changes.
+  long truth_matched = 0;      // ...of which a predicted change is near.
+
+  ContactChangeCounts& operator+=(const ContactChangeCounts& o);
+  // Share of predicted changes that are right; 1 when nothing was predicted and nothing was due.
+  double precision() const;
+  // Share of true changes that were predicted; 1 when there were none.
+  double recall() const;
+};
+
+// Frame 0 has no change by definition; both label sequences must have the same length.
+ContactChangeCounts count_contact_changes(const ContactLabels& predicted, const ContactLabels& truth,
+                                          int tolerance = kContactChangeTolerance);
+
+}  // namespace motionstyle

@@ -1,0 +1,25 @@
+// The ModelTrainer of each network: its losses (the paper's §3.3 where it gives them) and its
+// validation metrics.
+#pragma once
+
+#include <memory>
+
+#include "core/nn/contact_net.h"
+#include "core/nn/manifold.h"
+#include "core/nn/style_classifier.h"
+#include "core/train/trainer.h"
+
+namespace motionstyle {
+
+// f_delta: binary cross-entropy on the contact labels. Each window's hip velocity is scaled by
+// a random factor in [0.5, 1.5], so that contacts follow the shape of h, not its magnitude.
+std::unique_ptr<ModelTrainer> make_contact_net_trainer(const nn::ContactNetOptions& options);
+
+// The manifold: L1 reconstruction of the normalised features plus beta times the KL term
+// (beta warmed up over the first tenth of training). No contact loss.
+std::unique_ptr<ModelTrainer> make_manifold_trainer(const nn::ManifoldOptions& options, double beta);
+
+// Style classifier: cross-entropy over the style labels.
+std::unique_ptr<ModelTrainer> make_style_classifier_trainer(const nn::StyleClassifierOptions& options);
+
+}  // namespace motionstyle

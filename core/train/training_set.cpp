@@ -1,0 +1,113 @@
+#include "core/train/training_set.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace motionstyle {
+namespace {
+
+WindowBatch make_batch(int batch, int window, int dimension) {
+  WindowBatch b;
+  b.features = torch::empty({batch, window, dimension});
+  b.hip = torch::empty({batch, window, 4});
+  b.contacts = torch::empty({batch, window, 2});
+  b.styles = torch::empty({batch}, torch::kInt64);
+  b.contents = torch::empty({batch}, torch::kInt64);
+  return b;
+}
+
+}  // namespace
+
+TrainingSet::TrainingSet(FeatureCache cache, int window) : cache_(std::move(cache)), window_(window) {
+  std::vector<double> hip_sum_squares(4, 0.0);
+  long hip_frames = 0;
+  for (size_t i = 0; i < cache_.clips.size(); ++i) {
+    const CachedClip& clip = cache_.clips[i];
+    const bool train = clip.split == Split::kTrain;
+    if (train) {
+      feature_stats_.accumulate(clip.features.data(), clip.frames, cache_.feature_dimension);
+      for (int f = 0; f < clip.frames; ++f) {
+        for (int c = 0; c < 4; ++c) hip_sum_squares[c] += clip.hip[f * 4 + c] * clip.hip[f * 4 + c];
+      }
+      hip_frames += clip.frames;
+    }
+    if (clip.frames < window_) continue;
+    auto& list = train ? train_clips_ : validation_clips_;
+    auto& offsets = train ? train_offsets_ : validation_offsets_;
+    list.push_back(static_cast<int>(i));
+    offsets.push_back((offsets.empty() ? 0 : offsets.back()) + clip.frames - window_ + 1);
+  }
+  feature_stats_.finalize();
+  // The hip velocity is only scaled, never shifted, so that scaling h by a factor (speed
+  // control) scales the network input by the same factor.
+  for (int c = 0; c < 4; ++c) {
+    hip_scale_.push_back(std::max(1e-4f, static_cast<float>(std::sqrt(hip_sum_squares[c] / std::max(1L, hip_frames)))));
+  }
+}
+
+void TrainingSet::window_into(int clip_index, int start, bool mirrored, float* out_features,
+                              float* out_hip, float* out_contacts) const {
+  const CachedClip& clip = cache_.clips[clip_index];
+  const int dimension = cache_.feature_dimension;
+  const float* source = clip.features.data() + static_cast<size_t>(start) * dimension;
+  if (mirrored) {
+    cache_.mirror.mirror_features(source, window_, out_features);
+  } else {
+    std::copy(source, source + static_cast<size_t>(window_) * dimension, out_features);
+  }
+  feature_stats_.normalize(out_features, window_);
+  for (int f = 0; f < window_; ++f) {
+    const float* h = clip.hip.data() + static_cast<size_t>(start + f) * 4;
+    const uint8_t* c = clip.contacts.data() + static_cast<size_t>(start + f) * 2;
+    const float sign = mirrored ? -1.f : 1.f;  // Mirroring flips x and the yaw rate.
+    out_hip[f * 4 + 0] = sign * h[0] / hip_scale_[0];
+    out_hip[f * 4 + 1] = h[1] / hip_scale_[1];
+    out_hip[f * 4 + 2] = h[2] / hip_scale_[2];
+    out_hip[f * 4 + 3] = sign * h[3] / hip_scale_[3];
+    out_contacts[f * 2 + 0] = mirrored ? c[1] : c[0];
+    out_contacts[f * 2 + 1] = mirrored ? c[0] : c[1];
+  }
+}
+
+WindowBatch TrainingSet::sample(std::mt19937& rng, int batch, Split split,
+                                double mirror_probability) const {
+  const auto& list = clips(split);
+  const auto& offsets = split == Split::kTrain ? train_offsets_ : validation_offsets_;
+  WindowBatch b = make_batch(batch, window_, cache_.feature_dimension);
+  std::uniform_int_distribution<long> position(0, offsets.back() - 1);
+  std::bernoulli_distribution mirror(mirror_probability);
+  for (int i = 0; i < batch; ++i) {
+    const long p = position(rng);
+    const size_t k = std::upper_bound(offsets.begin(), offsets.end(), p) - offsets.begin();
+    const int start = static_cast<int>(p - (k == 0 ? 0 : offsets[k - 1]));
+    const int clip = list[k];
+    window_into(clip, start, mirror(rng), b.features[i].data_ptr<float>(),
+                b.hip[i].data_ptr<float>(), b.contacts[i].data_ptr<float>());
+    b.styles[i] = cache_.clips[clip].style;
+    b.contents[i] = cache_.clips[clip].content;
+  }
+  return b;
+}
+
+std::vector<WindowBatch> TrainingSet::sequential(Split split, int batch) const {
+  std::vector<std::pair<int, int>> windows;  // (clip, start)
+  for (int clip : clips(split)) {
+    for (int s = 0; s + window_ <= cache_.clips[clip].frames; s += window_) windows.emplace_back(clip, s);
+  }
+  std::vector<WindowBatch> out;
+  for (size_t first = 0; first < windows.size(); first += batch) {
+    const int n = static_cast<int>(std::min<size_t>(batch, windows.size() - first));
+    WindowBatch b = make_batch(n, window_, cache_.feature_dimension);
+    for (int i = 0; i < n; ++i) {
+      const auto [clip, start] = windows[first + i];
+      window_into(clip, start, false, b.features[i].data_ptr<float>(), b.hip[i].data_ptr<float>(),
+                  b.contacts[i].data_ptr<float>());
+      b.styles[i] = cache_.clips[clip].style;
+      b.contents[i] = cache_.clips[clip].content;
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+}  // namespace motionstyle

@@ -1,0 +1,57 @@
+// Windows of the cached training data as batches of tensors, with normalisation statistics
+// computed on the training split and mirroring augmentation.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <random>
+#include <vector>
+
+#include "core/train/feature_cache.h"
+
+namespace motionstyle {
+
+// One batch of windows: everything normalised the way the networks see it.
+struct WindowBatch {
+  torch::Tensor features;  // [B, T, F] normalised pose features.
+  torch::Tensor hip;       // [B, T, 4] hip velocity divided by hip_scale.
+  torch::Tensor contacts;  // [B, T, 2] float 0/1.
+  torch::Tensor styles;    // [B] int64 style label.
+  torch::Tensor contents;  // [B] int64 content label.
+};
+
+class TrainingSet {
+ public:
+  // `window` frames per sample; clips shorter than that are left out of sampling.
+  TrainingSet(FeatureCache cache, int window);
+
+  int window() const { return window_; }
+  const FeatureCache& cache() const { return cache_; }
+  const NormalizationStats& feature_stats() const { return feature_stats_; }
+  const std::vector<float>& hip_scale() const { return hip_scale_; }
+  // Clips of a split that are at least one window long.
+  const std::vector<int>& clips(Split split) const {
+    return split == Split::kTrain ? train_clips_ : validation_clips_;
+  }
+
+  // `batch` windows drawn uniformly over all window positions of the split; each is mirrored
+  // with probability `mirror_probability`.
+  WindowBatch sample(std::mt19937& rng, int batch, Split split, double mirror_probability) const;
+
+  // Every non-overlapping window of the split, in order (for evaluation), `batch` at a time.
+  std::vector<WindowBatch> sequential(Split split, int batch) const;
+
+  // One window, normalised: clip index, first frame, mirrored or not.
+  void window_into(int clip, int start, bool mirrored, float* out_features, float* out_hip,
+                   float* out_contacts) const;
+
+ private:
+  FeatureCache cache_;
+  int window_;
+  NormalizationStats feature_stats_;
+  std::vector<float> hip_scale_;
+  std::vector<int> train_clips_, validation_clips_;
+  std::vector<long> train_offsets_, validation_offsets_;  // Cumulative window counts.
+};
+
+}  // namespace motionstyle

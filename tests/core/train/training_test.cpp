@@ -1,0 +1,128 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/nn/checkpoint.h"
+#include "core/train/model_trainers.h"
+#include "test_support.h"
+
+namespace motionstyle {
+namespace {
+
+namespace fs = std::filesystem;
+
+const TrainingSet& sample_training_set() {
+  static const TrainingSet set = [] {
+    const fs::path root = fs::path(::testing::TempDir()) / "motionstyle_training_layout";
+    fs::remove_all(root);
+    fs::create_directories(root / "data");
+    for (const std::string& name : testing::sample_names()) {
+      fs::copy_file(testing::sample_path(name), root / "data" / (name + ".bvh"));
+    }
+    auto cache = build_feature_cache(index_bandai_namco(root.string()).value(), 2).value();
+    // The samples all fall in the training split; hold two out so evaluation has data.
+    cache.clips[0].split = Split::kValidation;
+    cache.clips[5].split = Split::kValidation;
+    return TrainingSet(std::move(cache), 60);
+  }();
+  return set;
+}
+
+// Mean of the first logged loss of the first and the last `n` log lines of a loss CSV.
+std::pair<double, double> first_and_last_loss(const std::string& csv, int n) {
+  std::ifstream in(csv);
+  std::vector<double> losses;
+  for (std::string line; std::getline(in, line);) {
+    const size_t eq = line.find('=');
+    losses.push_back(std::stod(line.substr(eq + 1, line.find(',', eq) - eq - 1)));
+  }
+  double first = 0, last = 0;
+  for (int i = 0; i < n; ++i) {
+    first += losses[i] / n;
+    last += losses[losses.size() - 1 - i] / n;
+  }
+  return {first, last};
+}
+
+TrainerOptions options_for(const std::string& name, int64_t steps) {
+  TrainerOptions o;
+  o.work_dir = (fs::path(::testing::TempDir()) / (name + "_work")).string();
+  o.out_dir = (fs::path(::testing::TempDir()) / (name + "_out")).string();
+  fs::remove_all(o.work_dir);
+  o.steps = steps;
+  o.batch = 16;
+  o.log_every = 5;
+  o.checkpoint_every = 20;
+  o.seed = 11;
+  return o;
+}
+
+TEST(TrainingSet, NormalisesWithTrainingStatisticsAndMirrorsConsistently) {
+  const TrainingSet& data = sample_training_set();
+  EXPECT_EQ(data.hip_scale().size(), 4u);
+  EXPECT_GT(data.hip_scale()[2], data.hip_scale()[0]);  // Forward speed varies more than sideways.
+  std::mt19937 rng(1);
+  const WindowBatch plain = data.sample(rng, 8, Split::kTrain, 0.0);
+  EXPECT_EQ(plain.features.sizes(), (std::vector<int64_t>{8, 60, 252}));
+  EXPECT_LT(plain.features.abs().mean().item<float>(), 3.f);
+  std::vector<float> a(60 * 252), b(60 * 252), ha(240), hb(240), ca(120), cb(120);
+  const int clip = data.clips(Split::kTrain)[0];
+  data.window_into(clip, 0, false, a.data(), ha.data(), ca.data());
+  data.window_into(clip, 0, true, b.data(), hb.data(), cb.data());
+  EXPECT_FLOAT_EQ(hb[2], ha[2]);   // Forward speed is kept.
+  EXPECT_FLOAT_EQ(hb[0], -ha[0]);  // Sideways flips.
+  EXPECT_EQ(cb[0], ca[1]);
+}
+
+TEST(Training, ContactNetLossFallsAndTrainingResumes) {
+  const TrainingSet& data = sample_training_set();
+  TrainerOptions o = options_for("contact", 60);
+  auto trainer = make_contact_net_trainer({});
+  auto metrics = run_training(*trainer, data, o);
+  ASSERT_TRUE(metrics.ok()) << metrics.message();
+  const auto [first, last] = first_and_last_loss(o.work_dir + "/contact_net_loss.csv", 2);
+  EXPECT_LT(last, 0.8 * first);
+  auto info = nn::read_checkpoint_info(o.out_dir + "/contact_net.ckpt");
+  ASSERT_TRUE(info.ok()) << info.message();
+  EXPECT_EQ(info.value().steps, 60);
+  EXPECT_NE(info.value().training.find("accuracy_scale_1.0"), std::string::npos);
+
+  // Asking for more steps resumes from the checkpoint instead of starting again.
+  o.steps = 70;
+  auto resumed_trainer = make_contact_net_trainer({});
+  ASSERT_TRUE(run_training(*resumed_trainer, data, o).ok());
+  std::ifstream csv(o.work_dir + "/contact_net_loss.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 14);  // 12 log lines to step 60, then 2 more: no restart from 0.
+}
+
+TEST(Training, ManifoldReconstructionLossFalls) {
+  nn::ManifoldOptions small;
+  small.model_dim = 32;
+  small.feedforward = 64;
+  small.encoder_layers = 1;
+  small.decoder_layers = 1;
+  TrainerOptions o = options_for("manifold", 40);
+  o.learning_rate = 2e-3;
+  auto trainer = make_manifold_trainer(small, 1e-3);
+  ASSERT_TRUE(run_training(*trainer, sample_training_set(), o).ok());
+  const auto [first, last] = first_and_last_loss(o.work_dir + "/manifold_loss.csv", 2);
+  EXPECT_LT(last, 0.9 * first);
+}
+
+TEST(Training, StyleClassifierLossFalls) {
+  nn::StyleClassifierOptions small;
+  small.styles = 7;
+  small.hidden = 32;
+  TrainerOptions o = options_for("classifier", 40);
+  auto trainer = make_style_classifier_trainer(small);
+  ASSERT_TRUE(run_training(*trainer, sample_training_set(), o).ok());
+  const auto [first, last] = first_and_last_loss(o.work_dir + "/style_classifier_loss.csv", 2);
+  EXPECT_LT(last, first);
+}
+
+}  // namespace
+}  // namespace motionstyle
