@@ -14,6 +14,9 @@ option(MOTIONSTYLE_BUILD_BENCH "Build the benchmarks" ON)
 option(MOTIONSTYLE_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 find_package(Threads REQUIRED)
+# Found here, at the top, so that their imported targets are visible in every folder.
+find_package(Torch REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # Our own code builds with warnings as errors; third-party headers are included as SYSTEM.
 function(motionstyle_warnings target)

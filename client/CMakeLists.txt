@@ -1,5 +1,3 @@
-find_package(nlohmann_json 3 REQUIRED)
-
 # The client's commands as a library, so that tests can call them in-process.
 add_library(motionstyle_client_lib
   inspect.cpp

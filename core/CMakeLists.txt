@@ -26,9 +26,6 @@ target_include_directories(motionstyle_motion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(motionstyle_motion PUBLIC Threads::Threads)
 motionstyle_warnings(motionstyle_motion)
 
-find_package(Torch REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-
 add_library(motionstyle_core
   nn/checkpoint.cpp
   nn/contact_net.cpp

@@ -1,0 +1,68 @@
+// The style transfer network (the paper's Fig. 3): a style encoder (z_s), a contact-timing
+// encoder (z_ct) and a trajectory CNN over hip velocity only (z_tj); z_ct and z_tj are fused
+// into a content feature, modulated by z_s through AdaIN, and a transformer predicts the hip
+// velocity H and the latent z that the frozen manifold decoder turns into motion.
+#pragma once
+
+#include <torch/torch.h>
+
+#include "core/nn/layers.h"
+
+namespace motionstyle::nn {
+
+struct TransferNetOptions {
+  int64_t feature_dim = 252;
+  int64_t hip_channels = 4;
+  int64_t style_dim = 128;        // z_s.
+  int64_t code_channels = 64;     // Channels of z_ct and z_tj (each at a quarter of the frame rate).
+  int64_t model_dim = 128;
+  int64_t heads = 4;
+  int64_t layers = 2;
+  int64_t feedforward = 256;
+  int64_t latent_tokens = 4;      // Must match the manifold's latent.
+  int64_t latent_dim = 32;
+  int64_t max_frames = 240;
+  double dropout = 0.1;
+};
+
+// What the three encoders extract; each factor interpolates between two clips' codes.
+struct TransferCodes {
+  torch::Tensor style;           // z_s  [B, style_dim]
+  torch::Tensor contact_timing;  // z_ct [B, code_channels, T/4]
+  torch::Tensor trajectory;      // z_tj [B, code_channels, T/4]
+};
+
+struct TransferOutput {
+  torch::Tensor hip;     // H [B, T, 4], normalised like the manifold's condition.
+  torch::Tensor latent;  // z [B, latent_tokens, latent_dim].
+};
+
+class TransferNetImpl : public torch::nn::Module {
+ public:
+  explicit TransferNetImpl(const TransferNetOptions& options = {});
+
+  torch::Tensor encode_style(const torch::Tensor& features);  // [B, T, F] -> z_s
+  // contact_probability [B, T, 2] = sigmoid(f_delta(hip)); hip [B, T, 4] -> z_ct. The hip
+  // velocity is divided by its own RMS over the window first, so z_ct sees timing, not speed.
+  torch::Tensor encode_contact_timing(const torch::Tensor& contact_probability, const torch::Tensor& hip);
+  torch::Tensor encode_trajectory(const torch::Tensor& hip);  // [B, T, 4] -> z_tj
+  TransferOutput decode(const TransferCodes& codes, int64_t frames);
+
+  const TransferNetOptions& options() const { return options_; }
+
+ private:
+  TransferNetOptions options_;
+  torch::nn::Sequential style_convs_{nullptr}, timing_convs_{nullptr}, trajectory_convs_{nullptr};
+  torch::nn::Linear style_out_{nullptr}, style_to_adain_{nullptr};
+  torch::nn::Conv1d fuse1_{nullptr}, fuse2_{nullptr};
+  torch::nn::TransformerEncoder transformer_{nullptr};
+  PositionalEncoding positions_{nullptr};
+  torch::nn::Linear hip_head_{nullptr}, latent_head_{nullptr};
+};
+TORCH_MODULE(TransferNet);
+
+// Linear interpolation of two clips' codes: 0 keeps `from`, 1 takes `to`, per factor.
+TransferCodes mix_codes(const TransferCodes& from, const TransferCodes& to, double style,
+                        double contact_timing, double trajectory);
+
+}  // namespace motionstyle::nn
