@@ -4,3 +4,8 @@ add_executable(motion_bench motion_bench.cpp)
 target_link_libraries(motion_bench PRIVATE motionstyle_motion benchmark::benchmark)
 target_compile_definitions(motion_bench PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 motionstyle_warnings(motion_bench)
+
+add_executable(nn_bench nn_bench.cpp)
+target_link_libraries(nn_bench PRIVATE motionstyle_core benchmark::benchmark)
+target_precompile_headers(nn_bench PRIVATE ${PROJECT_SOURCE_DIR}/core/nn/torch_pch.h)
+motionstyle_warnings(nn_bench)

@@ -35,10 +35,12 @@ add_library(motionstyle_core
   nn/model_options.cpp
   nn/style_classifier.cpp
   nn/threads.cpp
+  nn/transfer_net.cpp
   train/model_report.cpp
   train/model_trainers.cpp
   train/trainer.cpp
   train/training_set.cpp
+  train/transfer_trainer.cpp
 )
 target_link_libraries(motionstyle_core PUBLIC motionstyle_motion ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS}
                       PRIVATE nlohmann_json::nlohmann_json)

@@ -34,6 +34,7 @@ add_executable(motionstyle_nn_tests
   core/nn/checkpoint_test.cpp
   core/nn/model_bundle_test.cpp
   core/train/training_test.cpp
+  core/train/transfer_training_test.cpp
 )
 target_link_libraries(motionstyle_nn_tests PRIVATE motionstyle_core GTest::gtest GTest::gtest_main)
 target_include_directories(motionstyle_nn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

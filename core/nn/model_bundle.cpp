@@ -66,6 +66,22 @@ Result<std::shared_ptr<const ModelBundle>> ModelBundle::Load(const std::string& 
   if (Status s = load_checkpoint_weights(path_of("contact_net"), "contact_net", *bundle->contact_net_); !s.ok()) return s;
   if (Status s = load_checkpoint_weights(path_of("manifold"), "manifold", *bundle->manifold_); !s.ok()) return s;
   if (Status s = load_checkpoint_weights(path_of("style_classifier"), "style_classifier", *bundle->style_classifier_); !s.ok()) return s;
+  const std::string transfer_path = path_of("transfer_net");
+  if (std::filesystem::exists(transfer_path)) {
+    auto info = read_checkpoint_info(transfer_path);
+    if (!info.ok()) return info.status();
+    if (Status s = check_fits(bundle->info_, info.value(), transfer_path); !s.ok()) return s;
+    auto options = transfer_net_options_from_json(info.value().hyper_parameters);
+    if (!options.ok()) return Status::Error(transfer_path + ": " + options.message());
+    if (options.value().latent_tokens != manifold_options.value().latent_tokens ||
+        options.value().latent_dim != manifold_options.value().latent_dim) {
+      return Status::Error(transfer_path + ": its latent does not match the manifold's");
+    }
+    bundle->transfer_net_ = TransferNet(options.value());
+    if (Status s = load_checkpoint_weights(transfer_path, "transfer_net", *bundle->transfer_net_); !s.ok()) return s;
+    bundle->transfer_net_->eval();
+    bundle->infos_.push_back(info.value());
+  }
   bundle->contact_net_->eval();
   bundle->manifold_->eval();
   bundle->style_classifier_->eval();

@@ -12,12 +12,14 @@
 #include "core/nn/contact_net.h"
 #include "core/nn/manifold.h"
 #include "core/nn/style_classifier.h"
+#include "core/nn/transfer_net.h"
 
 namespace motionstyle::nn {
 
 class ModelBundle {
  public:
-  // Loads contact_net.ckpt, manifold.ckpt and style_classifier.ckpt from `directory`. Fails,
+  // Loads contact_net.ckpt, manifold.ckpt and style_classifier.ckpt from `directory`, and
+  // transfer_net.ckpt when it is there (it is trained last, against the others). Fails,
   // naming the file and the reason, when one is missing, corrupt, of another format version,
   // built for another skeleton, or trained on other data or statistics than the others.
   static Result<std::shared_ptr<const ModelBundle>> Load(const std::string& directory);
@@ -27,6 +29,8 @@ class ModelBundle {
   ContactNet contact_net() const { return contact_net_; }
   Manifold manifold() const { return manifold_; }
   StyleClassifier style_classifier() const { return style_classifier_; }
+  // Empty (is_empty()) when the directory has no transfer_net.ckpt.
+  TransferNet transfer_net() const { return transfer_net_; }
 
   // Shared by all the models of the bundle.
   const NormalizationStats& feature_stats() const { return info_.features; }
@@ -44,6 +48,7 @@ class ModelBundle {
   ContactNet contact_net_{nullptr};
   Manifold manifold_{nullptr};
   StyleClassifier style_classifier_{nullptr};
+  TransferNet transfer_net_{nullptr};
 };
 
 }  // namespace motionstyle::nn

@@ -44,6 +44,33 @@ std::string to_json(const StyleClassifierOptions& o) {
       .dump();
 }
 
+std::string to_json(const TransferNetOptions& o) {
+  return nlohmann::json{{"feature_dim", o.feature_dim},     {"hip_channels", o.hip_channels},
+                        {"style_dim", o.style_dim},         {"code_channels", o.code_channels},
+                        {"model_dim", o.model_dim},         {"heads", o.heads},
+                        {"layers", o.layers},               {"feedforward", o.feedforward},
+                        {"latent_tokens", o.latent_tokens}, {"latent_dim", o.latent_dim},
+                        {"max_frames", o.max_frames},       {"dropout", o.dropout}}
+      .dump();
+}
+
+Result<TransferNetOptions> transfer_net_options_from_json(const std::string& text) {
+  return parse_options<TransferNetOptions>(text, "transfer net", [](const nlohmann::json& j, TransferNetOptions& o) {
+    j.at("feature_dim").get_to(o.feature_dim);
+    j.at("hip_channels").get_to(o.hip_channels);
+    j.at("style_dim").get_to(o.style_dim);
+    j.at("code_channels").get_to(o.code_channels);
+    j.at("model_dim").get_to(o.model_dim);
+    j.at("heads").get_to(o.heads);
+    j.at("layers").get_to(o.layers);
+    j.at("feedforward").get_to(o.feedforward);
+    j.at("latent_tokens").get_to(o.latent_tokens);
+    j.at("latent_dim").get_to(o.latent_dim);
+    j.at("max_frames").get_to(o.max_frames);
+    j.at("dropout").get_to(o.dropout);
+  });
+}
+
 Result<ContactNetOptions> contact_net_options_from_json(const std::string& text) {
   return parse_options<ContactNetOptions>(text, "contact net", [](const nlohmann::json& j, ContactNetOptions& o) {
     j.at("hip_channels").get_to(o.hip_channels);

@@ -12,6 +12,7 @@
 #include "core/nn/threads.h"
 #include "core/train/model_report.h"
 #include "core/train/model_trainers.h"
+#include "core/train/transfer_trainer.h"
 
 namespace motionstyle {
 namespace {
@@ -22,7 +23,8 @@ const char* kUsage =
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content. Writes the binary feature cache.\n"
-    "  MODEL: contact_net | style_classifier | manifold. Trains it on the cache's training\n"
+    "  MODEL: contact_net | style_classifier | manifold | transfer_net (last: it needs the\n"
+    "    other three in --out, frozen). Trains it on the cache's training\n"
     "    split, resuming from DIR/MODEL.ckpt (default work dir: build/training) if present,\n"
     "    and writes the finished model to --out (default models/default) with its validation\n"
     "    metrics. Losses go to DIR/MODEL_loss.csv.\n"
@@ -135,6 +137,21 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     trainer = make_manifold_trainer({}, beta);
     if (!steps_given) options.steps = 30000;
     options.learning_rate = std::min(options.learning_rate, 5e-4);
+  } else if (model == "transfer_net") {
+    auto frozen = nn::ModelBundle::Load(options.out_dir);
+    if (!frozen.ok()) {
+      std::cerr << "motionstyle-train: the transfer net trains against the other models: "
+                << frozen.message() << "\n";
+      return 1;
+    }
+    if (frozen.value()->data_hash() != data.cache().data_hash) {
+      std::cerr << "motionstyle-train: the models in " << options.out_dir << " were trained on other data\n";
+      return 1;
+    }
+    trainer = make_transfer_net_trainer({}, frozen.value());
+    if (!steps_given) options.steps = 5000;
+    options.batch = std::min(options.batch, 16);
+    options.learning_rate = std::min(options.learning_rate, 5e-4);
   } else {
     std::cerr << "motionstyle-train: unknown model '" << model << "'\n" << kUsage;
     return 2;
@@ -191,7 +208,8 @@ int main(int argc, char** argv) {
   const std::string command = argc > 1 ? argv[1] : "";
   if (command == "cache") return motionstyle::run_cache(args);
   if (command == "report") return motionstyle::run_report(args);
-  if (command == "contact_net" || command == "style_classifier" || command == "manifold") {
+  if (command == "contact_net" || command == "style_classifier" || command == "manifold" ||
+      command == "transfer_net") {
     return motionstyle::run_model(command, args);
   }
   if (command == "-h" || command == "--help") {
