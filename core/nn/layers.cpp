@@ -34,6 +34,20 @@ torch::Tensor ResidualConvImpl::forward(const torch::Tensor& x) {
   return x + second_(torch::relu(first_(x)));
 }
 
+torch::nn::TransformerEncoder transformer_encoder(int64_t model_dim, int64_t heads,
+                                                  int64_t feedforward, double dropout, int64_t layers) {
+  return torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
+      torch::nn::TransformerEncoderLayerOptions(model_dim, heads).dim_feedforward(feedforward).dropout(dropout),
+      layers));
+}
+
+torch::nn::TransformerDecoder transformer_decoder(int64_t model_dim, int64_t heads,
+                                                  int64_t feedforward, double dropout, int64_t layers) {
+  return torch::nn::TransformerDecoder(torch::nn::TransformerDecoderOptions(
+      torch::nn::TransformerDecoderLayerOptions(model_dim, heads).dim_feedforward(feedforward).dropout(dropout),
+      layers));
+}
+
 torch::Tensor adaptive_instance_norm(const torch::Tensor& content, const torch::Tensor& scale,
                                      const torch::Tensor& shift) {
   const torch::Tensor mean = content.mean(2, /*keepdim=*/true);

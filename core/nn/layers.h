@@ -27,6 +27,12 @@ class ResidualConvImpl : public torch::nn::Module {
 };
 TORCH_MODULE(ResidualConv);
 
+// Stacks of standard transformer layers (post-norm, ReLU), over [T, B, D] sequences.
+torch::nn::TransformerEncoder transformer_encoder(int64_t model_dim, int64_t heads,
+                                                  int64_t feedforward, double dropout, int64_t layers);
+torch::nn::TransformerDecoder transformer_decoder(int64_t model_dim, int64_t heads,
+                                                  int64_t feedforward, double dropout, int64_t layers);
+
 // Adaptive instance normalisation: normalise each channel of [B, C, T] over time, then scale
 // and shift it by the style's parameters [B, C] each.
 torch::Tensor adaptive_instance_norm(const torch::Tensor& content, const torch::Tensor& scale,

@@ -6,11 +6,7 @@ ManifoldImpl::ManifoldImpl(const ManifoldOptions& o) : options_(o) {
   encoder_input_ = register_module(
       "encoder_input", torch::nn::Linear(o.feature_dim + o.hip_channels, o.model_dim));
   encoder_ = register_module(
-      "encoder", torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
-                     torch::nn::TransformerEncoderLayerOptions(o.model_dim, o.heads)
-                         .dim_feedforward(o.feedforward)
-                         .dropout(o.dropout),
-                     o.encoder_layers)));
+      "encoder", transformer_encoder(o.model_dim, o.heads, o.feedforward, o.dropout, o.encoder_layers));
   to_mean_ = register_module("to_mean", torch::nn::Linear(o.model_dim, o.latent_dim));
   to_log_var_ = register_module("to_log_var", torch::nn::Linear(o.model_dim, o.latent_dim));
   hip_embedding_ = register_module("hip_embedding", torch::nn::Linear(o.hip_channels, o.model_dim));
@@ -19,11 +15,7 @@ ManifoldImpl::ManifoldImpl(const ManifoldOptions& o) : options_(o) {
   latent_positions_ = register_parameter(
       "latent_positions", torch::randn({o.latent_tokens, 1, o.model_dim}) * 0.02);
   decoder_ = register_module(
-      "decoder", torch::nn::TransformerDecoder(torch::nn::TransformerDecoderOptions(
-                     torch::nn::TransformerDecoderLayerOptions(o.model_dim, o.heads)
-                         .dim_feedforward(o.feedforward)
-                         .dropout(o.dropout),
-                     o.decoder_layers)));
+      "decoder", transformer_decoder(o.model_dim, o.heads, o.feedforward, o.dropout, o.decoder_layers));
   output_ = register_module("output", torch::nn::Linear(o.model_dim, o.feature_dim));
   positions_ = register_module("positions", PositionalEncoding(o.model_dim, o.max_frames));
 }

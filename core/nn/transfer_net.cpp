@@ -25,11 +25,7 @@ TransferNetImpl::TransferNetImpl(const TransferNetOptions& o) : options_(o) {
   fuse1_ = register_module("fuse1", torch::nn::Conv1d(Conv1dOptions(2 * o.code_channels, o.model_dim, 3).padding(1)));
   fuse2_ = register_module("fuse2", torch::nn::Conv1d(Conv1dOptions(o.model_dim, o.model_dim, 3).padding(1)));
   transformer_ = register_module(
-      "transformer", torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(
-                         torch::nn::TransformerEncoderLayerOptions(o.model_dim, o.heads)
-                             .dim_feedforward(o.feedforward)
-                             .dropout(o.dropout),
-                         o.layers)));
+      "transformer", transformer_encoder(o.model_dim, o.heads, o.feedforward, o.dropout, o.layers));
   positions_ = register_module("positions", PositionalEncoding(o.model_dim, o.max_frames));
   hip_head_ = register_module("hip_head", torch::nn::Linear(o.model_dim, o.hip_channels));
   latent_head_ = register_module("latent_head", torch::nn::Linear(o.model_dim, o.latent_dim));

@@ -8,6 +8,7 @@
 #include "core/nn/contact_net.h"
 #include "core/nn/manifold.h"
 #include "core/nn/model_options.h"
+#include "checkpoint_fixtures.h"
 
 namespace motionstyle::nn {
 namespace {
@@ -15,14 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 
 CheckpointInfo small_info(const std::string& tag, const std::string& hyper_parameters) {
-  CheckpointInfo info;
-  info.tag = tag;
-  info.hyper_parameters = hyper_parameters;
-  info.features = NormalizationStats(std::vector<float>(252, 0.5f), std::vector<float>(252, 2.f));
+  CheckpointInfo info = testing::checkpoint_info(tag, hyper_parameters, 0.5f, 2.f);
   info.hip_scale = {1, 2, 3, 0.1f};
-  info.joints = feature_joint_names();
   info.styles = {"elderly", "normal"};
-  info.data_hash = "0123456789abcdef";
   info.steps = 42;
   info.training = R"({"wall_seconds": 1.5})";
   return info;

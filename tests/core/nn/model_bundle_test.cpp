@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/nn/model_options.h"
+#include "checkpoint_fixtures.h"
 
 namespace motionstyle::nn {
 namespace {
@@ -12,15 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 CheckpointInfo info_for(const std::string& tag, const std::string& hyper_parameters) {
-  CheckpointInfo info;
-  info.tag = tag;
-  info.hyper_parameters = hyper_parameters;
-  info.features = NormalizationStats(std::vector<float>(252, 0.f), std::vector<float>(252, 1.f));
-  info.hip_scale = {1, 1, 1, 1};
-  info.joints = feature_joint_names();
-  info.styles = {"a", "b"};
-  info.data_hash = "hash";
-  return info;
+  return testing::checkpoint_info(tag, hyper_parameters);
 }
 
 // A bundle of small untrained models, written to a fresh folder.
@@ -63,7 +56,7 @@ TEST(ModelBundle, NamesTheFileThatIsMissingOrDoesNotFit) {
   so.styles = 2;
   StyleClassifier classifier(so);
   CheckpointInfo other = info_for("style_classifier", to_json(so));
-  other.data_hash = "another";
+  other.data_hash = "fedcba9876543210";
   ASSERT_TRUE(save_checkpoint((fs::path(dir) / "style_classifier.ckpt").string(), other, *classifier).ok());
   auto foreign = ModelBundle::Load(dir);
   ASSERT_FALSE(foreign.ok());
