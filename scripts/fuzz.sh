@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer target with clang and fuzzes the BVH reader for N seconds (default 600).
 # New inputs go to fuzz/corpus-work/ (ignored); crashes to fuzz/crashes/, to be kept as
-# regression tests under tests/data/bvh_fuzz_regressions/.
+# regression tests under tests/data/bvh_fuzz_regressions/. To keep what a run found, minimise
+# it into the committed seed corpus, which the test suite replays:
+#   build-fuzz/fuzz/bvh_reader_fuzzer -merge=1 fuzz/corpus/bvh_reader fuzz/corpus-work
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -135,24 +136,28 @@ TEST(BvhReader, RejectsBrokenHierarchy) {
   expect_error(with_line(14, "  OFFSET 0 0 0"), "line 14");
 }
 
-// Inputs the fuzzer once found troublesome stay here as regression tests.
-TEST(BvhReader, SurvivesFuzzRegressions) {
-  const std::string dir = testing::source_path("tests/data/bvh_fuzz_regressions/");
-  std::ifstream list(dir + "LIST");
-  std::string name;
+// The fuzzer's minimised corpus (fuzz/corpus/bvh_reader, 10 minutes of libFuzzer) and the
+// inputs that once broke the reader (tests/data/bvh_fuzz_regressions) must each parse into a
+// clip that writes back, or fail with the line and the reason.
+TEST(BvhReader, SurvivesTheFuzzCorpusAndRegressions) {
   int count = 0;
-  while (std::getline(list, name)) {
-    if (name.empty()) continue;
-    std::ifstream file(dir + name, std::ios::binary);
-    ASSERT_TRUE(file) << name;
-    std::ostringstream text;
-    text << file.rdbuf();
-    auto clip = parse_bvh(text.str());
-    if (clip.ok()) EXPECT_GT(clip.value().frames, 0);
-    else EXPECT_EQ(clip.message().rfind("line ", 0), 0u) << name << ": " << clip.message();
-    ++count;
+  for (const char* dir : {"fuzz/corpus/bvh_reader", "tests/data/bvh_fuzz_regressions"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(testing::source_path(dir))) {
+      if (entry.path().filename() == "LIST") continue;
+      std::ifstream file(entry.path(), std::ios::binary);
+      std::ostringstream text;
+      text << file.rdbuf();
+      auto clip = parse_bvh(text.str());
+      if (clip.ok()) {
+        EXPECT_GT(clip.value().frames, 0);
+        EXPECT_TRUE(parse_bvh(format_bvh(clip.value())).ok()) << entry.path();
+      } else {
+        EXPECT_EQ(clip.message().rfind("line ", 0), 0u) << entry.path() << ": " << clip.message();
+      }
+      ++count;
+    }
   }
-  EXPECT_GT(count, 0);
+  EXPECT_GT(count, 100);
 }
 
 }  // namespace
