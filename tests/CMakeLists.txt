@@ -31,6 +31,7 @@ gtest_discover_tests(motionstyle_tests DISCOVERY_TIMEOUT 60)
 # Tests of the networks and training: a separate binary so the motion tests build without
 # libtorch's headers.
 add_executable(motionstyle_nn_tests
+  core/nn/bundled_models_test.cpp
   core/nn/checkpoint_test.cpp
   core/nn/model_bundle_test.cpp
   core/train/training_test.cpp

@@ -153,6 +153,12 @@ nlohmann::json measure_classifier(const nn::ModelBundle& models, const std::vect
   return {{"accuracy", correct / std::max(1.0, total)}, {"windows", total}};
 }
 
+int64_t parameter_count(const torch::nn::Module& module) {
+  int64_t n = 0;
+  for (const auto& p : module.parameters()) n += p.numel();
+  return n;
+}
+
 }  // namespace
 
 std::string measure_models(const nn::ModelBundle& models, const TrainingSet& data, const ReportOptions& options) {
@@ -163,6 +169,12 @@ std::string measure_models(const nn::ModelBundle& models, const TrainingSet& dat
   report["contact_net"] = measure_contact_net(models, batches);
   report["manifold"] = measure_manifold(models, batches, options);
   report["style_classifier"] = measure_classifier(models, batches);
+  report["parameters"] = {{"contact_net", parameter_count(*models.contact_net())},
+                          {"manifold", parameter_count(*models.manifold())},
+                          {"style_classifier", parameter_count(*models.style_classifier())}};
+  if (!models.transfer_net().is_empty()) {
+    report["parameters"]["transfer_net"] = parameter_count(*models.transfer_net());
+  }
   return report.dump(2);
 }
 
