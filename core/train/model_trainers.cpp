@@ -2,20 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/nn/model_options.h"
+#include "core/train/network_trainer.h"
 
 namespace motionstyle {
 namespace {
 
-std::vector<torch::Tensor> all_parameters(torch::nn::Module& m) { return m.parameters(); }
-
-class ContactNetTrainer : public ModelTrainer {
+class ContactNetTrainer : public NetworkTrainer<nn::ContactNet> {
  public:
-  explicit ContactNetTrainer(const nn::ContactNetOptions& o) : net_(o) {}
-  std::string tag() const override { return "contact_net"; }
-  std::string hyper_parameters() const override { return nn::to_json(net_->options()); }
-  torch::nn::Module& module() override { return *net_; }
-  std::vector<torch::Tensor> parameters() override { return all_parameters(*net_); }
+  explicit ContactNetTrainer(const nn::ContactNetOptions& o) : NetworkTrainer("contact_net", nn::ContactNet(o)) {}
 
   std::pair<torch::Tensor, Losses> loss(const TrainingSet& data, std::mt19937& rng, int batch,
                                         double) override {
@@ -44,21 +38,16 @@ class ContactNetTrainer : public ModelTrainer {
     return metrics.dump();
   }
 
- private:
-  nn::ContactNet net_;
 };
 
-class ManifoldTrainer : public ModelTrainer {
+class ManifoldTrainer : public NetworkTrainer<nn::Manifold> {
  public:
-  ManifoldTrainer(const nn::ManifoldOptions& o, double beta) : net_(o), beta_(beta) {}
-  std::string tag() const override { return "manifold"; }
+  ManifoldTrainer(const nn::ManifoldOptions& o, double beta) : NetworkTrainer("manifold", nn::Manifold(o)), beta_(beta) {}
   std::string hyper_parameters() const override {
     auto j = nlohmann::json::parse(nn::to_json(net_->options()));
     j["beta"] = beta_;
     return j.dump();
   }
-  torch::nn::Module& module() override { return *net_; }
-  std::vector<torch::Tensor> parameters() override { return all_parameters(*net_); }
 
   std::pair<torch::Tensor, Losses> loss(const TrainingSet& data, std::mt19937& rng, int batch,
                                         double progress) override {
@@ -89,17 +78,13 @@ class ManifoldTrainer : public ModelTrainer {
   }
 
  private:
-  nn::Manifold net_;
   double beta_;
 };
 
-class StyleClassifierTrainer : public ModelTrainer {
+class StyleClassifierTrainer : public NetworkTrainer<nn::StyleClassifier> {
  public:
-  explicit StyleClassifierTrainer(const nn::StyleClassifierOptions& o) : net_(o) {}
-  std::string tag() const override { return "style_classifier"; }
-  std::string hyper_parameters() const override { return nn::to_json(net_->options()); }
-  torch::nn::Module& module() override { return *net_; }
-  std::vector<torch::Tensor> parameters() override { return all_parameters(*net_); }
+  explicit StyleClassifierTrainer(const nn::StyleClassifierOptions& o)
+      : NetworkTrainer("style_classifier", nn::StyleClassifier(o)) {}
 
   std::pair<torch::Tensor, Losses> loss(const TrainingSet& data, std::mt19937& rng, int batch,
                                         double) override {
@@ -119,8 +104,6 @@ class StyleClassifierTrainer : public ModelTrainer {
     return nlohmann::json{{"accuracy", correct / std::max(1.0, total)}, {"windows", total}}.dump();
   }
 
- private:
-  nn::StyleClassifier net_;
 };
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/nn/model_options.h"
+#include "core/train/network_trainer.h"
 
 namespace motionstyle {
 namespace {
@@ -13,19 +13,15 @@ struct Motion {
   torch::Tensor hip;       // [B, T, 4]
 };
 
-class TransferNetTrainer : public ModelTrainer {
+class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
  public:
   TransferNetTrainer(const nn::TransferNetOptions& o, std::shared_ptr<const nn::ModelBundle> frozen)
-      : net_(o), frozen_(std::move(frozen)) {
+      : NetworkTrainer("transfer_net", nn::TransferNet(o)), frozen_(std::move(frozen)) {
     for (auto& p : frozen_->manifold()->parameters()) p.set_requires_grad(false);
     for (auto& p : frozen_->contact_net()->parameters()) p.set_requires_grad(false);
     const auto& scale = frozen_->hip_scale();
     hip_scale_ = torch::tensor(std::vector<float>(scale.begin(), scale.end())).view({1, 1, 4});
   }
-  std::string tag() const override { return "transfer_net"; }
-  std::string hyper_parameters() const override { return nn::to_json(net_->options()); }
-  torch::nn::Module& module() override { return *net_; }
-  std::vector<torch::Tensor> parameters() override { return net_->parameters(); }
 
   std::pair<torch::Tensor, Losses> loss(const TrainingSet& data, std::mt19937& rng, int batch,
                                         double) override {
@@ -91,7 +87,6 @@ class TransferNetTrainer : public ModelTrainer {
     return {frozen_->manifold()->decode(out.hip, out.latent), out.hip};
   }
 
-  nn::TransferNet net_;
   std::shared_ptr<const nn::ModelBundle> frozen_;
   torch::Tensor hip_scale_;
   int64_t step_ = 0;
