@@ -19,6 +19,8 @@ add_library(motionstyle_motion
   metrics/contact_metrics.cpp
   metrics/foot_skating.cpp
   metrics/frechet.cpp
+  metrics/motion_fmd.cpp
+  metrics/trajectory_error.cpp
   train/dataset.cpp
   train/feature_cache.cpp
 )
@@ -29,6 +31,7 @@ motionstyle_warnings(motionstyle_motion)
 add_library(motionstyle_core
   nn/checkpoint.cpp
   nn/contact_net.cpp
+  nn/hip_path.cpp
   nn/layers.cpp
   nn/manifold.cpp
   nn/model_bundle.cpp
@@ -53,3 +56,22 @@ add_executable(motionstyle-train train/train_main.cpp)
 target_link_libraries(motionstyle-train PRIVATE motionstyle_core)
 target_precompile_headers(motionstyle-train PRIVATE nn/torch_pch.h)
 motionstyle_warnings(motionstyle-train)
+
+# The engine: transfer, interpolation, speed and hip control, contact editing, projection.
+add_library(motionstyle_stylize
+  stylize/adain_baseline.cpp
+  stylize/contact_editing.cpp
+  stylize/evaluation.cpp
+  stylize/prepared_motion.cpp
+  stylize/reconstruct.cpp
+  stylize/stylizer.cpp
+  stylize/stylizer_impl.cpp
+)
+target_link_libraries(motionstyle_stylize PUBLIC motionstyle_core)
+target_precompile_headers(motionstyle_stylize PRIVATE nn/torch_pch.h)
+motionstyle_warnings(motionstyle_stylize)
+
+add_executable(motionstyle-eval stylize/eval_main.cpp)
+target_link_libraries(motionstyle-eval PRIVATE motionstyle_stylize)
+target_precompile_headers(motionstyle-eval PRIVATE nn/torch_pch.h)
+motionstyle_warnings(motionstyle-eval)

@@ -43,3 +43,14 @@ target_compile_definitions(motionstyle_nn_tests PRIVATE MOTIONSTYLE_SOURCE_DIR="
 target_precompile_headers(motionstyle_nn_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/nn/torch_pch.h)
 motionstyle_warnings(motionstyle_nn_tests)
 gtest_discover_tests(motionstyle_nn_tests DISCOVERY_TIMEOUT 120)
+
+# Tests of the engine on the bundled model. No libtorch headers here: only the engine's own.
+add_executable(motionstyle_stylize_tests
+  core/stylize/editing_test.cpp
+  core/stylize/transfer_test.cpp
+)
+target_link_libraries(motionstyle_stylize_tests PRIVATE motionstyle_stylize GTest::gtest GTest::gtest_main)
+target_include_directories(motionstyle_stylize_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(motionstyle_stylize_tests PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+motionstyle_warnings(motionstyle_stylize_tests)
+gtest_discover_tests(motionstyle_stylize_tests DISCOVERY_TIMEOUT 120)

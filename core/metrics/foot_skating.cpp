@@ -18,4 +18,23 @@ double foot_skating(const std::vector<FootTrack>& tracks, double H) {
   return frames == 0 ? 0.0 : sum / frames;
 }
 
+std::vector<FootTrack> foot_tracks_above_floor(const FootJoints& feet) {
+  std::vector<FootTrack> tracks;
+  for (int pair = 0; pair < 2; ++pair) {  // Ankles (0, 2), then toes (1, 3).
+    const int a = pair, b = pair + 2;
+    std::vector<double> both(feet.height[a]);
+    both.insert(both.end(), feet.height[b].begin(), feet.height[b].end());
+    if (both.empty()) continue;
+    std::nth_element(both.begin(), both.begin() + both.size() / 20, both.end());
+    const double floor = both[both.size() / 20];
+    for (int k : {a, b}) {
+      FootTrack t;
+      for (double h : feet.height[k]) t.height.push_back(h - floor);
+      t.speed = feet.speed[k];
+      tracks.push_back(std::move(t));
+    }
+  }
+  return tracks;
+}
+
 }  // namespace motionstyle

@@ -10,7 +10,8 @@ namespace motionstyle {
 
 struct ClipAnalysis {
   Clip clip;              // The input resampled to 30 fps (the input itself if it was).
-  double source_frame_time;  // The input's frame time, to resample results back.
+  double source_frame_time;  // The input's frame time and length, to resample results back.
+  int source_frames;
   GlobalPoses poses;
   BodyJoints body;
   RootTrajectory root;
@@ -20,7 +21,11 @@ struct ClipAnalysis {
 };
 
 // Fails with the list of missing joints when the clip lacks one the model needs.
+// `position_scale` multiplies every world position after forward kinematics (before root, hip
+// velocity, contacts and features): the ratio of the model skeleton's hip height to the clip's,
+// so that a rig of other proportions is seen at the model's size.
 Result<ClipAnalysis> analyse_clip(const Clip& clip, const JointNameMap& names = {},
-                                  const ContactThresholds& thresholds = {});
+                                  const ContactThresholds& thresholds = {},
+                                  double position_scale = 1.0);
 
 }  // namespace motionstyle

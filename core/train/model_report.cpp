@@ -7,6 +7,7 @@
 #include "core/metrics/contact_metrics.h"
 #include "core/metrics/foot_skating.h"
 #include "core/metrics/frechet.h"
+#include "core/metrics/motion_fmd.h"
 #include "core/motion/rotation.h"
 
 namespace motionstyle {
@@ -29,36 +30,6 @@ ContactLabels labels_of(const torch::Tensor& contacts, int i) {
     labels[f] = {static_cast<uint8_t>(c[f][0].item<float>() > 0.5f), static_cast<uint8_t>(c[f][1].item<float>() > 0.5f)};
   }
   return labels;
-}
-
-// Height above the window's floor and speed of the four foot joints, for foot skating.
-std::vector<FootTrack> skating_tracks(const FootJoints& feet) {
-  std::vector<FootTrack> tracks;
-  for (int pair = 0; pair < 2; ++pair) {  // Ankles (0, 2), then toes (1, 3).
-    const int a = pair, b = pair + 2;
-    std::vector<double> both(feet.height[a]);
-    both.insert(both.end(), feet.height[b].begin(), feet.height[b].end());
-    std::nth_element(both.begin(), both.begin() + both.size() / 20, both.end());
-    const double floor = both[both.size() / 20];
-    for (int k : {a, b}) {
-      FootTrack t;
-      for (size_t f = 0; f < feet.height[k].size(); ++f) t.height.push_back(feet.height[k][f] - floor);
-      t.speed = feet.speed[k];
-      tracks.push_back(std::move(t));
-    }
-  }
-  return tracks;
-}
-
-// Joint velocity features (21 joints x 3) of every frame, into a Gaussian fit.
-void add_velocities(const std::vector<float>& features, int frames, GaussianFit* fit) {
-  const int joints = static_cast<int>(feature_joint_names().size());
-  std::vector<float> v(joints * 3);
-  for (int f = 0; f < frames; ++f) {
-    for (int j = 0; j < joints; ++j)
-      for (int c = 0; c < 3; ++c) v[j * 3 + c] = features[(static_cast<size_t>(f) * joints + j) * kFeaturesPerJoint + 9 + c];
-    fit->add(v.data());
-  }
 }
 
 // Mean joint position error (cm) and rotation error (degrees) between two feature windows.
@@ -98,7 +69,7 @@ nlohmann::json measure_contact_net(const nn::ModelBundle& models, const std::vec
 nlohmann::json measure_manifold(const nn::ModelBundle& models, const std::vector<WindowBatch>& batches,
                                 const ReportOptions& options) {
   const NormalizationStats& stats = models.feature_stats();
-  const int velocity_dims = static_cast<int>(feature_joint_names().size()) * 3;
+  const int velocity_dims = joint_velocity_dimension();
   ContactChangeCounts counts;
   GaussianFit data_velocities(velocity_dims), sample_velocities(velocity_dims);
   std::vector<FootTrack> data_tracks, sample_tracks;
@@ -115,8 +86,8 @@ nlohmann::json measure_manifold(const nn::ModelBundle& models, const std::vector
       const auto [p, r] = reconstruction_errors(window_features(reconstructed, i, stats), truth, frames);
       position_error += p;
       rotation_error += r;
-      add_velocities(truth, frames, &data_velocities);
-      for (FootTrack& t : skating_tracks(foot_joints_from_features(truth.data(), frames))) data_tracks.push_back(std::move(t));
+      add_joint_velocities(truth.data(), frames, &data_velocities);
+      for (FootTrack& t : foot_tracks_above_floor(foot_joints_from_features(truth.data(), frames))) data_tracks.push_back(std::move(t));
     }
     for (int s = 0; s < options.prior_samples; ++s) {
       const torch::Tensor sampled = models.manifold()->decode(b.hip, torch::randn_like(posterior.mean));
@@ -124,8 +95,8 @@ nlohmann::json measure_manifold(const nn::ModelBundle& models, const std::vector
         const std::vector<float> motion = window_features(sampled, i, stats);
         const FootJoints feet = foot_joints_from_features(motion.data(), frames);
         counts += count_contact_changes(detect_contacts(feet, 1.0 / 30.0), labels_of(b.contacts, i));
-        add_velocities(motion, frames, &sample_velocities);
-        for (FootTrack& t : skating_tracks(feet)) sample_tracks.push_back(std::move(t));
+        add_joint_velocities(motion.data(), frames, &sample_velocities);
+        for (FootTrack& t : foot_tracks_above_floor(feet)) sample_tracks.push_back(std::move(t));
       }
     }
     windows += n;

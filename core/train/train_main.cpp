@@ -21,13 +21,15 @@ const char* kUsage =
     "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
+    "                         [--style-weight F]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content. Writes the binary feature cache.\n"
     "  MODEL: contact_net | style_classifier | manifold | transfer_net (last: it needs the\n"
     "    other three in --out, frozen). Trains it on the cache's training\n"
     "    split, resuming from DIR/MODEL.ckpt (default work dir: build/training) if present,\n"
     "    and writes the finished model to --out (default models/default) with its validation\n"
-    "    metrics. Losses go to DIR/MODEL_loss.csv.\n"
+    "    metrics. Losses go to DIR/MODEL_loss.csv. --beta: the manifold's KL weight;\n"
+    "    --style-weight: the transfer net's L_style weight (default 0, as in the paper).\n"
     "  report --models DIR --cache FILE [--samples N]: the model card's figures on the\n"
     "    validation split, as JSON.\n";
 
@@ -94,6 +96,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
   options.out_dir = "models/default";
   int threads = 2;
   double beta = 1e-3;
+  double style_weight = 0.0;
   bool steps_given = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -107,6 +110,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--seed" && has_value) options.seed = std::stoull(args[++i]);
     else if (a == "--threads" && has_value) threads = std::stoi(args[++i]);
     else if (a == "--beta" && has_value) beta = std::stod(args[++i]);
+    else if (a == "--style-weight" && has_value) style_weight = std::stod(args[++i]);
     else {
       std::cerr << "motionstyle-train " << model << ": unexpected argument '" << a << "'\n" << kUsage;
       return 2;
@@ -148,7 +152,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
       std::cerr << "motionstyle-train: the models in " << options.out_dir << " were trained on other data\n";
       return 1;
     }
-    trainer = make_transfer_net_trainer({}, frozen.value());
+    trainer = make_transfer_net_trainer({}, frozen.value(), style_weight);
     if (!steps_given) options.steps = 5000;
     options.batch = std::min(options.batch, 16);
     options.learning_rate = std::min(options.learning_rate, 5e-4);

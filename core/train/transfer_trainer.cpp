@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/nn/hip_path.h"
+#include "core/nn/model_options.h"
 #include "core/train/network_trainer.h"
 
 namespace motionstyle {
@@ -15,12 +17,19 @@ struct Motion {
 
 class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
  public:
-  TransferNetTrainer(const nn::TransferNetOptions& o, std::shared_ptr<const nn::ModelBundle> frozen)
-      : NetworkTrainer("transfer_net", nn::TransferNet(o)), frozen_(std::move(frozen)) {
+  TransferNetTrainer(const nn::TransferNetOptions& o, std::shared_ptr<const nn::ModelBundle> frozen,
+                     double style_weight)
+      : NetworkTrainer("transfer_net", nn::TransferNet(o)), frozen_(std::move(frozen)), style_weight_(style_weight) {
     for (auto& p : frozen_->manifold()->parameters()) p.set_requires_grad(false);
     for (auto& p : frozen_->contact_net()->parameters()) p.set_requires_grad(false);
     const auto& scale = frozen_->hip_scale();
     hip_scale_ = torch::tensor(std::vector<float>(scale.begin(), scale.end())).view({1, 1, 4});
+  }
+
+  std::string hyper_parameters() const override {
+    auto j = nlohmann::json::parse(nn::to_json(net_->options()));
+    j["style_weight"] = style_weight_;
+    return j.dump();
   }
 
   std::pair<torch::Tensor, Losses> loss(const TrainingSet& data, std::mt19937& rng, int batch,
@@ -33,22 +42,39 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     const bool timing_from_style = (step_++ % 2) == 1;
     const Motion& timing_source = timing_from_style ? s : c;
 
-    const Motion scc = generate(s, timing_source, c);
+    // out = G(s, timing source, c): style from s, trajectory from c.
+    const Motion out = generate(s, timing_source, c);
     const torch::Tensor rec = (generate(c, c, c).features - c.features).abs().mean() +
                               (generate(s, s, s).features - s.features).abs().mean();
-    const torch::Tensor cyc = (generate(c, scc, scc).features - c.features).abs().mean() +
-                              (generate(scc, s, s).features - s.features).abs().mean();
-    // Trajectory: H against the content's h, and their ground paths (in units of 10 cm).
+    // Cycles back to each input take from `out` only what `out` took from the other clip: its
+    // style always, its contact timing only when that was the content's.
+    const Motion& back_timing = timing_from_style ? c : out;
+    const torch::Tensor cyc = (generate(c, back_timing, out).features - c.features).abs().mean() +
+                              (generate(out, s, s).features - s.features).abs().mean();
+    // Trajectory: H against the content's h, and their ground paths (in units of 10 cm). H may
+    // only be pulled toward h_c as a whole when the timing is the content's too; otherwise the
+    // two terms would pull H's timing two ways and the network learns to ignore z_ct.
     const torch::Tensor path_error =
-        (project_hip_path(scc.hip * hip_scale_) - project_hip_path(c.hip * hip_scale_)) / 10.0;
-    const torch::Tensor tj = (scc.hip - c.hip).pow(2).mean() + 0.2 * path_error.pow(2).mean();
+        (nn::project_hip_path(out.hip * hip_scale_) - nn::project_hip_path(c.hip * hip_scale_)) / 10.0;
+    torch::Tensor tj = 0.2 * path_error.pow(2).mean();
+    if (!timing_from_style) tj = tj + (out.hip - c.hip).pow(2).mean();
     // Contact timing through the frozen f_delta.
-    const torch::Tensor ctt = (contact_probability(scc.hip) - contact_probability(timing_source.hip)).pow(2).mean();
-    const torch::Tensor total = rec + 0.5 * cyc + 0.5 * tj + 0.5 * ctt;
-    return {total, {{"total", total.item<double>()}, {"rec", rec.item<double>()}, {"cyc", cyc.item<double>()},
-                    {"tj", tj.item<double>()}, {"ctt", ctt.item<double>()}}};
+    const torch::Tensor ctt = (contact_probability(out.hip) - contact_probability(timing_source.hip)).pow(2).mean();
+    torch::Tensor total = rec + 0.5 * cyc + 0.5 * tj + 0.5 * ctt;
+    Losses losses{{"rec", rec.item<double>()}, {"cyc", cyc.item<double>()}, {"tj", tj.item<double>()},
+                  {"ctt", ctt.item<double>()}};
+    if (style_weight_ > 0) {
+      // L_style (Eq. 4): Gram matrices of the manifold encoder's latent of the output and of s.
+      const torch::Tensor style = (gram(frozen_->manifold()->encode(out.features, out.hip).mean) -
+                                   gram(frozen_->manifold()->encode(s.features, s.hip).mean))
+                                      .pow(2)
+                                      .mean();
+      total = total + style_weight_ * style;
+      losses.emplace_back("style", style.item<double>());
+    }
+    losses.insert(losses.begin(), {"total", total.item<double>()});
+    return {total, losses};
   }
-
   std::string evaluate(const TrainingSet& data) override {
     // Validation pairs: each window as content, restyled by the window `half` places on.
     const auto batches = data.sequential(Split::kValidation, 32);
@@ -74,6 +100,11 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   }
 
  private:
+  // [B, K, L] latent tokens -> [B, L, L] Gram matrix, averaged over the tokens.
+  static torch::Tensor gram(const torch::Tensor& latent) {
+    return torch::matmul(latent.transpose(1, 2), latent) / static_cast<double>(latent.size(1));
+  }
+
   torch::Tensor contact_probability(const torch::Tensor& hip) {
     return torch::sigmoid(frozen_->contact_net()->forward(hip));
   }
@@ -88,24 +119,17 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   }
 
   std::shared_ptr<const nn::ModelBundle> frozen_;
+  double style_weight_;
   torch::Tensor hip_scale_;
   int64_t step_ = 0;
 };
 
 }  // namespace
 
-torch::Tensor project_hip_path(const torch::Tensor& hip_cm) {
-  const torch::Tensor yaw = hip_cm.select(2, 3).cumsum(1);
-  const torch::Tensor vx = hip_cm.select(2, 0), vz = hip_cm.select(2, 2);
-  // Local (x, z) rotated by the yaw about +y into the world, then summed.
-  const torch::Tensor dx = vx * yaw.cos() + vz * yaw.sin();
-  const torch::Tensor dz = -vx * yaw.sin() + vz * yaw.cos();
-  return torch::stack({dx.cumsum(1), dz.cumsum(1)}, 2);
-}
-
 std::unique_ptr<ModelTrainer> make_transfer_net_trainer(const nn::TransferNetOptions& options,
-                                                        std::shared_ptr<const nn::ModelBundle> frozen) {
-  return std::make_unique<TransferNetTrainer>(options, std::move(frozen));
+                                                        std::shared_ptr<const nn::ModelBundle> frozen,
+                                                        double style_weight) {
+  return std::make_unique<TransferNetTrainer>(options, std::move(frozen), style_weight);
 }
 
 }  // namespace motionstyle

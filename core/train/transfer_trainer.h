@@ -11,11 +11,10 @@
 namespace motionstyle {
 
 // `frozen` supplies the manifold decoder, f_delta and (for evaluation) the style classifier.
+// `style_weight` > 0 adds the paper's L_style (Eq. 4) with that weight; the paper's tables
+// leave it out.
 std::unique_ptr<ModelTrainer> make_transfer_net_trainer(const nn::TransferNetOptions& options,
-                                                        std::shared_ptr<const nn::ModelBundle> frozen);
-
-// proj(h): the ground path (x, z) integrated from hip velocity in cm per frame and yaw rate,
-// [B, T, 4] -> [B, T, 2] cm, starting at the origin facing +z. Differentiable.
-torch::Tensor project_hip_path(const torch::Tensor& hip_cm);
+                                                        std::shared_ptr<const nn::ModelBundle> frozen,
+                                                        double style_weight = 0.0);
 
 }  // namespace motionstyle

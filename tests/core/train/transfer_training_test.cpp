@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/nn/model_options.h"
+#include "core/nn/hip_path.h"
 #include "core/train/transfer_trainer.h"
 #include "test_support.h"
 
@@ -17,13 +18,13 @@ TEST(ProjectHipPath, IntegratesStraightAndTurningPaths) {
   // 2 cm forward per frame: (0, 2), (0, 4), ...
   torch::Tensor straight = torch::zeros({1, 5, 4});
   straight.select(2, 2).fill_(2.0);
-  const torch::Tensor path = project_hip_path(straight);
+  const torch::Tensor path = nn::project_hip_path(straight);
   EXPECT_NEAR(path[0][4][1].item<float>(), 10.0f, 1e-5);
   EXPECT_NEAR(path[0][4][0].item<float>(), 0.0f, 1e-5);
   // Turning left by pi/2 on the first frame: forward becomes +x.
   torch::Tensor turned = straight.clone();
   turned[0][0][3] = static_cast<float>(M_PI / 2);
-  const torch::Tensor p = project_hip_path(turned);
+  const torch::Tensor p = nn::project_hip_path(turned);
   EXPECT_NEAR(p[0][4][0].item<float>(), 10.0f, 1e-4);
   EXPECT_NEAR(p[0][4][1].item<float>(), 0.0f, 1e-4);
 }

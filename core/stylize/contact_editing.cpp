@@ -1,0 +1,141 @@
+// Contact editing (the paper's Eq. 6): find the hip velocity h' that minimises
+//   lambda |proj(h') - proj(h)|^2 + |f_delta(h') - c_t|^2 + sigma |h' - h|^2
+// from h' = h, with f_delta frozen, then decode h' through the manifold with the motion's own
+// latent so that the legs follow the new timing.
+#include <algorithm>
+#include <cmath>
+
+#include "core/motion/resample.h"
+#include "core/nn/hip_path.h"
+#include "core/stylize/stylizer_impl.h"
+
+namespace motionstyle {
+namespace {
+
+constexpr int kMaxIterations = 5000;
+constexpr double kLearningRate = 0.05;  // Adam, on the normalised hip velocity.
+constexpr int kSwingFrames = 10;       // A footstep's swing before it lands: about 1/3 s.
+constexpr int kControlSpacing = 4;      // Frames between the control points of the change to h.
+
+Result<ContactLabels> requested_contacts(const ContactEditRequest& request, const ContactLabels& own) {
+  const int frames = request.motion.clip.frames;
+  if (request.contacts) {
+    if (static_cast<int>(request.contacts->size()) != frames) {
+      return Status::Error("contacts: " + std::to_string(request.contacts->size()) + " frames given for a motion of " +
+                           std::to_string(frames));
+    }
+    return *request.contacts;
+  }
+  if (request.footsteps.empty()) return Status::Error("give either contacts or footsteps");
+  ContactLabels wanted = own;
+  for (size_t i = 0; i < request.footsteps.size(); ++i) {
+    const Footstep& step = request.footsteps[i];
+    const std::string where = "footsteps[" + std::to_string(i) + "]: ";
+    if (step.foot != 0 && step.foot != 1) return Status::Error(where + "foot must be left or right");
+    if (step.start < 0 || step.end < step.start || step.end >= frames) {
+      return Status::Error(where + "start and end must satisfy 0 <= start <= end < " + std::to_string(frames));
+    }
+    // A step: the foot swings in for the frames before it lands, then stays planted.
+    for (int f = std::max(0, step.start - kSwingFrames); f < step.start; ++f) wanted[f][step.foot] = 0;
+    for (int f = step.start; f <= step.end; ++f) wanted[f][step.foot] = 1;
+  }
+  return wanted;
+}
+
+// The wanted contacts at the model's 30 fps, nearest source frame for each model frame.
+torch::Tensor contacts_at_model_rate(const ContactLabels& wanted, double source_frame_time, int model_frames) {
+  torch::Tensor out = torch::empty({1, model_frames, 2});
+  auto a = out.accessor<float, 3>();
+  const int last = static_cast<int>(wanted.size()) - 1;
+  for (int t = 0; t < model_frames; ++t) {
+    const int f = std::clamp(static_cast<int>(std::lround(t * kModelFrameTime / source_frame_time)), 0, last);
+    a[0][t][0] = wanted[f][0];
+    a[0][t][1] = wanted[f][1];
+  }
+  return out;
+}
+
+double agreement(const ContactLabels& a, const ContactLabels& b) {
+  const size_t n = std::min(a.size(), b.size());
+  if (n == 0) return 0;
+  long same = 0;
+  for (size_t f = 0; f < n; ++f) same += (a[f][0] == b[f][0]) + (a[f][1] == b[f][1]);
+  return same / (2.0 * n);
+}
+
+}  // namespace
+
+Result<ContactEditResult> Stylizer::edit_contacts(const ContactEditRequest& request) const {
+  if (request.iterations < 0 || request.iterations > kMaxIterations) {
+    return Status::Error("iterations must lie in [0, " + std::to_string(kMaxIterations) + "]");
+  }
+  if (!(request.lambda >= 0 && request.lambda < 1e6) || !(request.sigma >= 0 && request.sigma < 1e6)) {
+    return Status::Error("lambda and sigma must be non-negative numbers");
+  }
+  auto prepared = impl_->prepare(request.motion);
+  if (!prepared.ok()) return Status::Error("motion: " + prepared.message());
+  const PreparedMotion& motion = *prepared.value();
+  auto own = detect_clip_contacts(request.motion.clip, request.motion.names, motion.position_scale);
+  if (!own.ok()) return own.status();
+  auto wanted = requested_contacts(request, own.value());
+  if (!wanted.ok()) return wanted.status();
+
+  const int frames = motion.frames();
+  const torch::Tensor target = contacts_at_model_rate(wanted.value(), motion.analysis.source_frame_time, frames);
+  const torch::Tensor original = torch::from_blob(const_cast<float*>(motion.hip.data()), {1, frames, 4}).clone();
+  const auto& s = impl_->scaling.hip_scale;
+  const torch::Tensor scale = torch::tensor(std::vector<float>(s.begin(), s.end())).view({1, 1, 4});
+  nn::ContactNet contact_net = impl_->bundle->contact_net();
+  // The change to h is smooth: linear between control points kControlSpacing frames apart.
+  // Left free per frame, it finds tiny rapid wiggles that fool f_delta but that no real
+  // motion has, and the manifold (rightly) does not turn them into steps.
+  const int64_t controls = frames / kControlSpacing + 2;
+  torch::Tensor change = torch::zeros({1, 4, controls});
+  const auto smooth = [&](const torch::Tensor& c) {
+    namespace F = torch::nn::functional;
+    return F::interpolate(c, F::InterpolateFuncOptions().size(std::vector<int64_t>{frames}).mode(torch::kLinear).align_corners(true))
+        .transpose(1, 2);
+  };
+  torch::Tensor hip = original.clone();
+  {
+    torch::AutoGradMode grad(true);
+    const torch::Tensor original_path = nn::project_hip_path(original * scale) / 10.0;  // In 10 cm.
+    change.set_requires_grad(true);
+    torch::optim::Adam optimiser({change}, torch::optim::AdamOptions(kLearningRate));
+    for (int i = 0; i < request.iterations; ++i) {
+      optimiser.zero_grad();
+      hip = original + smooth(change);
+      const torch::Tensor path = nn::project_hip_path(hip * scale) / 10.0;
+      // The contact term as cross-entropy on f_delta's logits rather than the squared error of
+      // its probabilities: where the wanted contact is far from the current one the sigmoid is
+      // saturated and the squared error has almost no gradient.
+      const torch::Tensor loss = request.lambda * (path - original_path).pow(2).mean() +
+                                 torch::binary_cross_entropy_with_logits(contact_net->forward(hip), target) +
+                                 request.sigma * (hip - original).pow(2).mean();
+      loss.backward();
+      optimiser.step();
+    }
+    hip = original + smooth(change);
+  }
+
+  torch::InferenceMode inference;
+  const torch::Tensor edited = hip.detach().contiguous();
+  const std::vector<float> edited_values(edited.data_ptr<float>(), edited.data_ptr<float>() + edited.numel());
+  PreparedMotion with_edited_hip = motion;
+  with_edited_hip.hip = edited_values;
+  const torch::Tensor latents = impl_->encode_latents({&motion})[0];
+  const torch::Tensor hip_windows = impl_->hip_windows(with_edited_hip);
+  const torch::Tensor features = impl_->decode_manifold(hip_windows, latents);
+  auto result = impl_->finish(motion, impl_->blend(motion.plan, features, hip_windows));
+  if (!result.ok()) return result.status();
+
+  ContactEditResult out;
+  out.requested = wanted.value();
+  out.agreement_before = agreement(own.value(), out.requested);
+  out.agreement_after = agreement(result.value().contacts, out.requested);
+  out.changes = count_contact_changes(result.value().contacts, out.requested);
+  out.motion = std::move(result.value());
+  return out;
+}
+
+}  // namespace motionstyle

@@ -1,0 +1,70 @@
+// motionstyle-eval: the paper's Tables 3 and 5 on the validation split, as a Markdown table.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/nn/threads.h"
+#include "core/stylize/evaluation.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: motionstyle-eval --data PATH [--models DIR] [--seconds S] [--limit N] [--seed N]\n"
+    "                        [--threads N] [--out FILE]\n"
+    "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
+    "  validation clip of at least S seconds (default 3) is cut to S seconds and restyled by\n"
+    "  another validation clip of another style; FMD is against the training clips of the\n"
+    "  target style. Prints the table; --out also writes it to FILE.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace motionstyle;
+  std::string data, models = "models/default", out;
+  EvaluationOptions options;
+  int threads = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--data" && has_value) data = argv[++i];
+    else if (a == "--models" && has_value) models = argv[++i];
+    else if (a == "--seconds" && has_value) options.seconds = std::stod(argv[++i]);
+    else if (a == "--limit" && has_value) options.limit = std::stoi(argv[++i]);
+    else if (a == "--seed" && has_value) options.seed = static_cast<unsigned>(std::stoul(argv[++i]));
+    else if (a == "--threads" && has_value) threads = std::stoi(argv[++i]);
+    else if (a == "--out" && has_value) out = argv[++i];
+    else {
+      std::cerr << "motionstyle-eval: unexpected argument '" << a << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (data.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  nn::configure_threads(threads);
+  auto index = index_dataset(data);
+  if (!index.ok()) {
+    std::cerr << "motionstyle-eval: " << index.message() << "\n";
+    return 1;
+  }
+  auto stylizer = Stylizer::Load(models);
+  if (!stylizer.ok()) {
+    std::cerr << "motionstyle-eval: " << stylizer.message() << "\n";
+    return 1;
+  }
+  auto report = evaluate(*stylizer.value(), index.value(), options, [](int done, int total) {
+    std::fprintf(stderr, "\r  %d/%d pairs   ", done, total);
+  });
+  std::fprintf(stderr, "\n");
+  if (!report.ok()) {
+    std::cerr << "motionstyle-eval: " << report.message() << "\n";
+    return 1;
+  }
+  const std::string table = report.value().markdown();
+  std::cout << table;
+  if (!out.empty()) std::ofstream(out) << table;
+  return 0;
+}

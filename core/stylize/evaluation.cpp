@@ -1,0 +1,305 @@
+#include "core/stylize/evaluation.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "core/metrics/foot_skating.h"
+#include "core/metrics/motion_fmd.h"
+#include "core/metrics/trajectory_error.h"
+#include "core/motion/bvh.h"
+#include "core/stylize/adain_baseline.h"
+
+namespace motionstyle {
+namespace {
+
+constexpr const char* kOurs = "Ours";
+constexpr const char* kContent = "Content unchanged";
+constexpr const char* kAblation = "Ablation: content h into the manifold";
+constexpr const char* kAdain = "AdaIN, no decoupling";
+
+Clip first_seconds(const Clip& clip, double seconds) {
+  Clip out = clip;
+  out.frames = std::min(clip.frames, static_cast<int>(std::lround(seconds / clip.frame_time)));
+  out.values.resize(static_cast<size_t>(out.frames) * clip.stride());
+  return out;
+}
+
+struct EvalClip {
+  Clip clip;
+  ClipAnalysis analysis;
+  std::string style;
+};
+
+// What one output is held to.
+struct Expectation {
+  std::optional<RootTrajectory> path;
+  const ContactLabels* contacts = nullptr;  // nullptr: f_delta of the output's own hip.
+  std::string style;
+};
+
+RootTrajectory path_of(const HipVelocity& hip, const RootTrajectory& start, double speed = 1.0) {
+  HipVelocity scaled = hip;
+  for (Vec3& v : scaled.velocity) v = v * speed;
+  return integrate_hip_velocity(scaled, start.positions[0], start.yaw[0]);
+}
+
+RootTrajectory midpoint(const RootTrajectory& a, const RootTrajectory& b) {
+  RootTrajectory m = a;
+  for (int f = 0; f < std::min(a.frames(), b.frames()); ++f) {
+    m.positions[f] = lerp(a.positions[f], b.positions[f], 0.5);
+    m.yaw[f] = a.yaw[f] + 0.5 * wrap_angle(b.yaw[f] - a.yaw[f]);
+  }
+  return m;
+}
+
+class Table {
+ public:
+  Table(const Stylizer& stylizer, const std::map<std::string, GaussianFit>* training_velocities)
+      : stylizer_(stylizer), training_(training_velocities) {}
+
+  int row(const std::string& experiment, const std::string& method, bool has_trajectory = true,
+          bool contacts_from_hip = false) {
+    for (size_t i = 0; i < rows_.size(); ++i) {
+      if (rows_[i].experiment == experiment && rows_[i].method == method) return static_cast<int>(i);
+    }
+    EvaluationRow r;
+    r.experiment = experiment;
+    r.method = method;
+    r.has_trajectory = has_trajectory;
+    r.contacts_from_hip = contacts_from_hip;
+    rows_.push_back(r);
+    counts_.emplace_back();
+    velocities_.emplace_back();
+    return static_cast<int>(rows_.size()) - 1;
+  }
+
+  void measure(int index, const Clip& output, const Expectation& expect) {
+    auto a = analyse_clip(output);
+    if (!a.ok()) return;
+    EvaluationRow& r = rows_[index];
+    const ClipAnalysis& m = a.value();
+    if (expect.path) {
+      const TrajectoryError e = trajectory_error(m.root, *expect.path);
+      r.xz_cm += e.xz_cm;
+      r.angle += e.angle_rad;
+    }
+    ContactLabels from_hip;
+    if (!expect.contacts) {
+      auto h = stylizer_.hip_contacts({output, {}});
+      if (h.ok()) from_hip = h.value();
+    }
+    const ContactLabels& truth = expect.contacts ? *expect.contacts : from_hip;
+    if (truth.size() == m.contacts.size()) counts_[index] += count_contact_changes(m.contacts, truth);
+    r.foot_skating += foot_skating(foot_tracks_above_floor(foot_joints_from_poses(m.poses, m.body)));
+    auto [it, inserted] = velocities_[index].try_emplace(expect.style, joint_velocity_dimension());
+    add_joint_velocities(m.features.values.data(), m.features.frames, &it->second);
+    auto style = stylizer_.classify_style({output, {}});
+    if (style.ok() && style.value().predicted == expect.style) r.style_accuracy += 1;
+    r.samples += 1;
+  }
+
+  std::vector<EvaluationRow> finish() {
+    std::vector<EvaluationRow> out = rows_;
+    for (size_t i = 0; i < out.size(); ++i) {
+      EvaluationRow& r = out[i];
+      const double n = std::max(1L, r.samples);
+      r.xz_cm /= n;
+      r.angle /= n;
+      r.style_accuracy /= n;
+      r.foot_skating /= n;
+      r.contact_precision = counts_[i].precision();
+      r.contact_recall = counts_[i].recall();
+      // FMD per target style against that style's training clips, averaged over the styles.
+      double fmd = 0;
+      int styles = 0;
+      for (const auto& [style, fit] : velocities_[i]) {
+        auto reference = training_->find(style);
+        if (reference == training_->end() || fit.count() < 2L * fit.dimension()) continue;
+        fmd += frechet_distance(fit.mean(), fit.covariance(), reference->second.mean(), reference->second.covariance());
+        ++styles;
+      }
+      r.fmd = styles ? fmd / styles : std::nan("");
+    }
+    return out;
+  }
+
+ private:
+  const Stylizer& stylizer_;
+  const std::map<std::string, GaussianFit>* training_;
+  std::vector<EvaluationRow> rows_;
+  std::vector<ContactChangeCounts> counts_;
+  std::vector<std::map<std::string, GaussianFit>> velocities_;
+};
+
+// One request of a batch, and where its output goes.
+struct Planned {
+  int row;
+  Expectation expect;
+};
+
+}  // namespace
+
+Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& index,
+                                  const EvaluationOptions& options,
+                                  const std::function<void(int, int)>& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  // Training clips: the FMD reference, per style.
+  std::map<std::string, GaussianFit> training;
+  std::vector<EvalClip> validation;
+  for (const ClipEntry& entry : index.clips) {
+    auto clip = read_bvh_file(entry.path);
+    if (!clip.ok()) return Status::Error(entry.path + ": " + clip.message());
+    const bool is_validation = split_of(entry.name) == Split::kValidation;
+    const Clip cut = is_validation ? first_seconds(clip.value(), options.seconds) : clip.value();
+    if (is_validation && cut.frames * cut.frame_time < options.seconds - 0.5 * cut.frame_time) continue;
+    auto analysis = analyse_clip(cut);
+    if (!analysis.ok()) return Status::Error(entry.path + ": " + analysis.message());
+    if (is_validation) {
+      validation.push_back({cut, std::move(analysis.value()), entry.style});
+    } else {
+      auto [it, inserted] = training.try_emplace(entry.style, joint_velocity_dimension());
+      add_joint_velocities(analysis.value().features.values.data(), analysis.value().features.frames, &it->second);
+    }
+  }
+  if (validation.size() < 2) return Status::Error("fewer than two validation clips of the required length");
+
+  // Pairs: each validation clip as content, styled by the next one (in a shuffled order) of
+  // another style.
+  std::vector<int> order(validation.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::mt19937 rng(options.seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  std::vector<std::pair<int, int>> pairs;
+  for (size_t k = 0; k < order.size(); ++k) {
+    for (size_t step = 1; step < order.size(); ++step) {
+      const int s = order[(k + step) % order.size()];
+      if (validation[s].style != validation[order[k]].style) {
+        pairs.emplace_back(order[k], s);
+        break;
+      }
+    }
+  }
+  if (options.limit > 0 && static_cast<int>(pairs.size()) > options.limit) pairs.resize(options.limit);
+
+  Table table(stylizer, &training);
+  // Rows in the order of the table.
+  const int style1 = table.row("Style 1.0", kOurs);
+  const int style1_content = table.row("Style 1.0", kContent);
+  const int style1_ablation = table.row("Style 1.0", kAblation);
+  const int style1_adain = table.row("Style 1.0", kAdain);
+  const int style05 = table.row("Style 0.5", kOurs);
+  const int contact1 = table.row("Contact 1.0", kOurs);
+  const int contact1_content = table.row("Contact 1.0", kContent);
+  const int contact1_ablation = table.row("Contact 1.0", kAblation);
+  const int contact1_adain = table.row("Contact 1.0", kAdain);
+  const int contact05 = table.row("Contact 0.5", kOurs, true, true);
+  const int trajectory1 = table.row("Trajectory 1.0", kOurs);
+  const int trajectory1_content = table.row("Trajectory 1.0", kContent);
+  const int trajectory1_adain = table.row("Trajectory 1.0", kAdain);
+  const int trajectory05 = table.row("Trajectory 0.5", kOurs);
+  const int scaling05 = table.row("Hip editing", "Scaling x0.5");
+  const int scaling15 = table.row("Hip editing", "Scaling x1.5");
+  const int replacing = table.row("Hip editing", "Replacing (style clip's h)");
+  const int projected_content = table.row("Projection", "Content, projected", true, false);
+  const int projected_adain = table.row("Projection", "AdaIN output, projected", true, true);
+  const int projected_ablation = table.row("Projection", "Ablation output, projected", true, true);
+
+  double data_skating = 0;
+  const int batch_pairs = std::max(1, options.requests_per_batch / 8);
+  for (size_t first = 0; first < pairs.size(); first += batch_pairs) {
+    const size_t last = std::min(pairs.size(), first + batch_pairs);
+    std::vector<TransferRequest> requests;
+    std::vector<Planned> planned;
+    std::vector<ProjectRequest> projections;
+    std::vector<Planned> projected;
+    for (size_t p = first; p < last; ++p) {
+      const EvalClip& c = validation[pairs[p].first];
+      const EvalClip& s = validation[pairs[p].second];
+      const MotionInput content{c.clip, {}}, style{s.clip, {}};
+      const RootTrajectory& content_path = c.analysis.root;
+      const RootTrajectory style_path = path_of(s.analysis.hip, content_path);
+      const Expectation keep{content_path, &c.analysis.contacts, s.style};
+      const auto add = [&](int row, StyleFactors f, double speed, std::optional<MotionInput> hip_from,
+                           Expectation e) {
+        requests.push_back({content, {style, ""}, std::nullopt, std::move(hip_from), f, speed});
+        planned.push_back({row, std::move(e)});
+      };
+      add(style1, {1, 0, 0}, 1, std::nullopt, keep);
+      add(style1_ablation, {1, 0, 0}, 1, content, keep);
+      add(style05, {0.5, 0, 0}, 1, std::nullopt, keep);
+      add(contact1, {1, 1, 0}, 1, std::nullopt, {content_path, &s.analysis.contacts, s.style});
+      add(contact1_ablation, {1, 1, 0}, 1, content, {content_path, &s.analysis.contacts, s.style});
+      add(contact05, {1, 0.5, 0}, 1, std::nullopt, {content_path, nullptr, s.style});
+      add(trajectory1, {1, 0, 1}, 1, std::nullopt, {style_path, &c.analysis.contacts, s.style});
+      add(trajectory05, {1, 0, 0.5}, 1, std::nullopt, {midpoint(content_path, style_path), &c.analysis.contacts, s.style});
+      add(scaling05, {1, 0, 0}, 0.5, std::nullopt, {path_of(c.analysis.hip, content_path, 0.5), &c.analysis.contacts, s.style});
+      add(scaling15, {1, 0, 0}, 1.5, std::nullopt, {path_of(c.analysis.hip, content_path, 1.5), &c.analysis.contacts, s.style});
+      add(replacing, {1, 0, 0}, 1, style, {style_path, &s.analysis.contacts, s.style});
+
+      // The baselines that need no network.
+      table.measure(style1_content, c.clip, keep);
+      table.measure(contact1_content, c.clip, {content_path, &s.analysis.contacts, s.style});
+      table.measure(trajectory1_content, c.clip, {style_path, &c.analysis.contacts, s.style});
+      const Clip adain = reconstruct_clip(c.analysis, adain_transfer(c.analysis, s.analysis), {}, 1.0);
+      table.measure(style1_adain, adain, keep);
+      table.measure(contact1_adain, adain, {content_path, &s.analysis.contacts, s.style});
+      table.measure(trajectory1_adain, adain, {style_path, &c.analysis.contacts, s.style});
+      projections.push_back({content, 1.0, std::nullopt});
+      projected.push_back({projected_content, keep});
+      projections.push_back({{adain, {}}, 1.0, std::nullopt});
+      projected.push_back({projected_adain, {content_path, nullptr, s.style}});
+      data_skating += foot_skating(foot_tracks_above_floor(foot_joints_from_poses(c.analysis.poses, c.analysis.body)));
+    }
+    const auto results = stylizer.transfer(requests);
+    for (size_t i = 0; i < results.size(); ++i) {
+      if (!results[i].ok()) return Status::Error("transfer failed: " + results[i].message());
+      table.measure(planned[i].row, results[i].value().clip, planned[i].expect);
+      if (planned[i].row == style1_ablation) {
+        projections.push_back({{results[i].value().clip, {}}, 1.0, std::nullopt});
+        projected.push_back({projected_ablation, {planned[i].expect.path, nullptr, planned[i].expect.style}});
+      }
+    }
+    const auto projections_out = stylizer.project(projections);
+    for (size_t i = 0; i < projections_out.size(); ++i) {
+      if (!projections_out[i].ok()) return Status::Error("projection failed: " + projections_out[i].message());
+      table.measure(projected[i].row, projections_out[i].value().clip, projected[i].expect);
+    }
+    if (progress) progress(static_cast<int>(last), static_cast<int>(pairs.size()));
+  }
+
+  EvaluationReport report;
+  report.rows = table.finish();
+  report.pairs = static_cast<int>(pairs.size());
+  report.data_foot_skating = data_skating / std::max<size_t>(1, pairs.size());
+  report.seconds_taken = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return report;
+}
+
+std::string EvaluationReport::markdown() const {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out << "| Experiment | Method | XZ (cm) | Angle (rad) | FMD | SA | Ct P | Ct R | Fv |\n"
+      << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const EvaluationRow& r : rows) {
+    const char* star = r.contacts_from_hip ? "*" : "";
+    out.precision(2);
+    out << "| " << r.experiment << " | " << r.method << " | " << r.xz_cm << " | ";
+    out.precision(3);
+    out << r.angle << " | ";
+    out.precision(1);
+    out << r.fmd << " | ";
+    out.precision(3);
+    out << r.style_accuracy << " | " << r.contact_precision << star << " | " << r.contact_recall << star << " | ";
+    out.precision(2);
+    out << r.foot_skating << " |\n";
+  }
+  out.precision(2);
+  out << "\nFv of the data (the content clips themselves): " << data_foot_skating << ". " << pairs
+      << " pairs; " << std::lround(seconds_taken) << " s.\n";
+  return out.str();
+}
+
+}  // namespace motionstyle

@@ -1,0 +1,45 @@
+// The paper's Tables 3 and 5 on the validation split (motionstyle-eval): the style, contact and
+// trajectory experiments at factors 1.0 and 0.5, hip scaling and replacement, and projection of
+// the baselines' output, next to baselines measured in the same run.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/stylize/stylizer.h"
+#include "core/train/dataset.h"
+
+namespace motionstyle {
+
+struct EvaluationOptions {
+  double seconds = 3.0;  // Every content and style clip is cut to its first this many seconds.
+  int limit = 0;         // Pairs to evaluate; 0 = one per validation clip.
+  unsigned seed = 1;     // Which clip styles which.
+  int requests_per_batch = 16;
+};
+
+// One row of the table; sums until finish().
+struct EvaluationRow {
+  std::string experiment, method;
+  bool has_trajectory = true;
+  bool contacts_from_hip = false;  // Ct P/R against f_delta(h) of the output (the paper's *).
+  double xz_cm = 0, angle = 0, fmd = 0, style_accuracy = 0, contact_precision = 0, contact_recall = 0,
+         foot_skating = 0;
+  long samples = 0;
+};
+
+struct EvaluationReport {
+  std::vector<EvaluationRow> rows;
+  double data_foot_skating = 0;  // Of the content clips themselves.
+  int pairs = 0;
+  double seconds_taken = 0;
+  std::string markdown() const;
+};
+
+// `progress(done, total)` after each batch of pairs.
+Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& index,
+                                  const EvaluationOptions& options,
+                                  const std::function<void(int, int)>& progress = {});
+
+}  // namespace motionstyle

@@ -1,0 +1,87 @@
+#include "core/stylize/prepared_motion.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/stylize/stylizer.h"
+
+namespace motionstyle {
+namespace {
+
+Status check_length(const Clip& clip) {
+  const double seconds = clip.frames * clip.frame_time;
+  std::ostringstream message;
+  if (clip.frames < 2 || seconds < kMinClipSeconds - 1e-9) {
+    message << "the clip is too short: " << clip.frames << " frames (" << seconds << " s); at least "
+            << kMinClipSeconds << " s is needed";
+    return Status::Error(message.str());
+  }
+  if (seconds > kMaxClipSeconds) {
+    message << "the clip is too long: " << seconds << " s; at most " << kMaxClipSeconds << " s";
+    return Status::Error(message.str());
+  }
+  for (size_t i = 0; i < clip.values.size(); ++i) {
+    if (!std::isfinite(clip.values[i])) {
+      message << "frame " << i / clip.stride() << " has a value that is not a finite number";
+      return Status::Error(message.str());
+    }
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<std::shared_ptr<const PreparedMotion>> prepare_motion(const Clip& clip, const JointNameMap& names,
+                                                             const ModelScaling& scaling, int window,
+                                                             int overlap) {
+  if (Status length = check_length(clip); !length.ok()) return length;
+  auto height = hip_height(*clip.skeleton, names);
+  if (!height.ok()) return height.status();
+  if (!(height.value() > 1e-3)) return Status::Error("the skeleton's legs have no length (hip height 0)");
+  const double scale = scaling.reference_hip_height / height.value();
+  auto analysis = analyse_clip(clip, names, {}, scale);
+  if (!analysis.ok()) return analysis.status();
+
+  auto motion = std::make_shared<PreparedMotion>(PreparedMotion{
+      std::move(analysis.value()), names, scale, {}, {}, WindowPlan(0, window, overlap)});
+  const ClipAnalysis& a = motion->analysis;
+  motion->features = a.features.values;
+  scaling.features->normalize(motion->features.data(), a.features.frames);
+  motion->hip = normalised_hip(a.hip, scaling.hip_scale);
+  motion->plan = WindowPlan(a.hip.frames(), window, overlap);
+  return std::shared_ptr<const PreparedMotion>(std::move(motion));
+}
+
+HipVelocity hip_from_normalised(const std::vector<float>& hip, const std::vector<float>& hip_scale) {
+  HipVelocity h;
+  const size_t frames = hip.size() / 4;
+  h.velocity.resize(frames);
+  h.yaw_rate.resize(frames);
+  for (size_t f = 0; f < frames; ++f) {
+    const float* v = hip.data() + f * 4;
+    h.velocity[f] = {v[0] * hip_scale[0], v[1] * hip_scale[1], v[2] * hip_scale[2]};
+    h.yaw_rate[f] = v[3] * hip_scale[3];
+  }
+  return h;
+}
+
+std::vector<float> normalised_hip(const HipVelocity& hip, const std::vector<float>& hip_scale) {
+  std::vector<float> out(static_cast<size_t>(hip.frames()) * 4);
+  for (int f = 0; f < hip.frames(); ++f) {
+    out[f * 4 + 0] = static_cast<float>(hip.velocity[f].x / hip_scale[0]);
+    out[f * 4 + 1] = static_cast<float>(hip.velocity[f].y / hip_scale[1]);
+    out[f * 4 + 2] = static_cast<float>(hip.velocity[f].z / hip_scale[2]);
+    out[f * 4 + 3] = static_cast<float>(hip.yaw_rate[f] / hip_scale[3]);
+  }
+  return out;
+}
+
+Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale) {
+  auto body = BodyJoints::Resolve(*clip.skeleton, names);
+  if (!body.ok()) return body.status();
+  GlobalPoses poses = forward_kinematics(clip);
+  for (Vec3& p : poses.positions) p = p * position_scale;
+  return detect_contacts(poses, body.value(), clip.frame_time);
+}
+
+}  // namespace motionstyle

@@ -1,0 +1,46 @@
+// An input clip analysed once for the engine: at 30 fps and at the model's size, with its
+// features and hip velocity normalised the way the networks see them and its window plan.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/motion/analysis.h"
+#include "core/motion/features.h"
+#include "core/motion/windows.h"
+#include "core/stylize/reconstruct.h"
+
+namespace motionstyle {
+
+// What the networks' inputs are normalised by: the model bundle's statistics.
+struct ModelScaling {
+  const NormalizationStats* features = nullptr;
+  std::vector<float> hip_scale;   // Per hip channel (x, y, z, yaw rate): h is divided by it.
+  double reference_hip_height = 0;  // cm: the training skeleton's straight-leg hip height.
+};
+
+struct PreparedMotion {
+  ClipAnalysis analysis;     // At 30 fps, positions at the model's size.
+  JointNameMap names;
+  double position_scale = 1;  // Model cm per input cm.
+  std::vector<float> features;  // frames x F, normalised.
+  std::vector<float> hip;       // frames x 4, divided by the hip scale.
+  WindowPlan plan;
+
+  int frames() const { return plan.frames(); }
+};
+
+// Fails with a reason the caller can show: missing joints (listed), a skeleton without legs,
+// a clip shorter than kMinClipSeconds or longer than kMaxClipSeconds, non-finite values.
+Result<std::shared_ptr<const PreparedMotion>> prepare_motion(const Clip& clip, const JointNameMap& names,
+                                                             const ModelScaling& scaling, int window,
+                                                             int overlap);
+
+// Normalised hip velocity (frames x 4) back to cm per frame and yaw rate.
+HipVelocity hip_from_normalised(const std::vector<float>& hip, const std::vector<float>& hip_scale);
+std::vector<float> normalised_hip(const HipVelocity& hip, const std::vector<float>& hip_scale);
+
+// Contacts of a clip at its own frame rate, with positions at the model's size.
+Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale);
+
+}  // namespace motionstyle

@@ -1,0 +1,30 @@
+// The models' output (pose features and hip velocity at 30 fps, at the model's size) turned back
+// into a clip on the input's own skeleton, channel layout and frame rate.
+#pragma once
+
+#include <vector>
+
+#include "core/motion/analysis.h"
+
+namespace motionstyle {
+
+// What the manifold decoder produced for a whole clip, blended over its windows.
+struct GeneratedMotion {
+  std::vector<float> features;  // frames x (21 joints x 12), denormalised, model cm.
+  HipVelocity hip;              // Model cm per frame, and yaw rate.
+  int frames() const { return hip.frames(); }
+};
+
+// Rotations come from the features' 6D rotations (world rotations in the local frame), the root
+// path from integrating the hip velocity from the input's first root position and facing, and
+// the hips' height from the features. Joints the model does not know keep the input's local
+// rotations; offsets and channel order are the input's. `position_scale` is the one the input
+// was analysed with (model cm per input cm). The result is resampled to the input's frame rate.
+Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, const JointNameMap& names,
+                      double position_scale);
+
+// The input's own features, root and hip: what reconstruct_clip turns back into (almost) the
+// input; for baselines and tests.
+GeneratedMotion motion_of(const ClipAnalysis& input);
+
+}  // namespace motionstyle

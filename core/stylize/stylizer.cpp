@@ -1,0 +1,381 @@
+#include "core/stylize/stylizer.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/motion/bvh.h"
+#include "core/motion/resample.h"
+#include "core/stylize/stylizer_impl.h"
+
+namespace motionstyle {
+namespace {
+
+// One output of the transfer network's pipeline: which content, which codes to mix toward,
+// which hip to decode with.
+struct TransferJob {
+  const PreparedMotion* content;
+  const WindowCodes* content_codes;
+  torch::Tensor target_style;         // [style_dim]
+  const WindowCodes* timing_target;   // Window k of the content takes window k mod W of these.
+  const WindowCodes* trajectory_target;
+  const PreparedMotion* hip_from;     // Replaces the predicted hip when set.
+  StyleFactors factors;
+  double speed_scale;
+};
+
+torch::Tensor cyclic_rows(const torch::Tensor& rows, int64_t count) {
+  return rows.index_select(0, torch::arange(count, torch::kInt64).remainder(rows.size(0)));
+}
+
+Status check_factors(const StyleFactors& f, double speed_scale) {
+  for (double v : {f.style, f.contact, f.trajectory}) {
+    if (!(v >= 0.0 && v <= 1.0)) return Status::Error("factors must lie in [0, 1]");
+  }
+  if (!(speed_scale > 0.0 && speed_scale <= 4.0)) return Status::Error("speed_scale must lie in (0, 4]");
+  return Status::Ok();
+}
+
+Status check_hip_source(const PreparedMotion& motion, const PreparedMotion& hip_from) {
+  if (hip_from.frames() < motion.frames()) {
+    return Status::Error("hip_from is shorter than the motion (" + std::to_string(hip_from.frames()) + " against " +
+                         std::to_string(motion.frames()) + " frames at 30 fps)");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Stylizer::Stylizer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Stylizer::~Stylizer() = default;
+
+Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_directory,
+                                                       const StylizerOptions& options) {
+  auto bundle = nn::ModelBundle::Load(model_directory);
+  if (!bundle.ok()) return bundle.status();
+  if (bundle.value()->transfer_net().is_empty()) {
+    return Status::Error(model_directory + " has no transfer_net.ckpt");
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->bundle = bundle.value();
+  impl->options = options;
+  impl->options.max_batch = std::max(1, options.max_batch);
+  impl->scaling.features = &impl->bundle->feature_stats();
+  impl->scaling.hip_scale = impl->bundle->hip_scale();
+  // Gradients are never taken of the weights (contact editing differentiates with respect to
+  // the hip velocity only), and nothing may be written to them from several threads.
+  const std::vector<std::shared_ptr<torch::nn::Module>> modules{
+      impl->bundle->contact_net().ptr(), impl->bundle->manifold().ptr(), impl->bundle->transfer_net().ptr(),
+      impl->bundle->style_classifier().ptr()};
+  for (const auto& module : modules) {
+    for (auto& p : module->parameters()) p.set_requires_grad(false);
+  }
+
+  // The style clips: recordings of the training skeleton, so they also fix its size.
+  const std::filesystem::path style_dir = std::filesystem::path(model_directory) / "styles";
+  std::vector<std::filesystem::path> files;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(style_dir, error)) {
+    if (entry.path().extension() == ".bvh") files.push_back(entry.path());
+  }
+  if (files.empty()) return Status::Error(style_dir.string() + " holds no style clips (*.bvh)");
+  std::sort(files.begin(), files.end());
+  torch::InferenceMode inference;
+  for (const auto& file : files) {
+    auto clip = read_bvh_file(file.string());
+    if (!clip.ok()) return Status::Error(file.string() + ": " + clip.message());
+    if (impl->scaling.reference_hip_height == 0) {
+      auto height = hip_height(*clip.value().skeleton);
+      if (!height.ok()) return Status::Error(file.string() + ": " + height.message());
+      impl->scaling.reference_hip_height = height.value();
+    }
+    auto motion = impl->prepare({clip.value(), {}});
+    if (!motion.ok()) return Status::Error(file.string() + ": " + motion.message());
+    NamedStyle style{motion.value(), impl->encode({motion.value().get()})[0]};
+    impl->styles.emplace(file.stem().string(), std::move(style));
+  }
+  return std::shared_ptr<const Stylizer>(new Stylizer(std::move(impl)));
+}
+
+std::vector<std::string> Stylizer::style_names() const {
+  std::vector<std::string> names;
+  for (const auto& [name, style] : impl_->styles) names.push_back(name);
+  return names;
+}
+const std::vector<std::string>& Stylizer::style_labels() const { return impl_->bundle->styles(); }
+int Stylizer::window() const { return impl_->bundle->window(); }
+int Stylizer::windows_for(int frames) const {
+  return WindowPlan(frames, impl_->bundle->window(), impl_->options.overlap).count();
+}
+const StylizerOptions& Stylizer::options() const { return impl_->options; }
+
+namespace {
+
+// The transfer network's decode of many jobs' windows as shared batches, then the manifold.
+std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const std::vector<TransferJob>& jobs) {
+  std::vector<torch::Tensor> style, timing, trajectory, replaced_hip;
+  std::vector<int64_t> replaced_rows;
+  int64_t rows = 0;
+  for (const TransferJob& job : jobs) {
+    const int64_t n = job.content->plan.count();
+    const WindowCodes& c = *job.content_codes;
+    const StyleFactors& f = job.factors;
+    style.push_back(torch::lerp(c.style, job.target_style.unsqueeze(0).expand_as(c.style), f.style));
+    timing.push_back(torch::lerp(c.contact_timing, cyclic_rows(job.timing_target->contact_timing, n), f.contact));
+    trajectory.push_back(torch::lerp(c.trajectory, cyclic_rows(job.trajectory_target->trajectory, n), f.trajectory));
+    rows += n;
+  }
+  const nn::TransferCodes codes{torch::cat(style, 0), torch::cat(timing, 0), torch::cat(trajectory, 0)};
+  nn::TransferNet net = impl.bundle->transfer_net();
+  const int64_t window = impl.bundle->window();
+  const auto decoded = impl.in_batches(rows, [&](int64_t begin, int64_t end) {
+    const nn::TransferCodes part{codes.style.slice(0, begin, end), codes.contact_timing.slice(0, begin, end),
+                                 codes.trajectory.slice(0, begin, end)};
+    const nn::TransferOutput out = net->decode(part, window);
+    return std::vector<torch::Tensor>{out.hip, out.latent};
+  });
+  torch::Tensor hip = decoded[0].clone();
+  int64_t row = 0;
+  for (const TransferJob& job : jobs) {
+    const int64_t n = job.content->plan.count();
+    torch::Tensor h = hip.slice(0, row, row + n);
+    if (job.hip_from) h.copy_(impl.hip_windows(*job.hip_from, job.content->plan));
+    h.slice(2, 0, 3).mul_(job.speed_scale);
+    row += n;
+  }
+  const torch::Tensor features = impl.decode_manifold(hip, decoded[1]);
+  std::vector<GeneratedMotion> out;
+  row = 0;
+  for (const TransferJob& job : jobs) {
+    const int64_t n = job.content->plan.count();
+    out.push_back(impl.blend(job.content->plan, features.slice(0, row, row + n), hip.slice(0, row, row + n)));
+    row += n;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<TransferRequest>& requests) const {
+  torch::InferenceMode inference;
+  // Prepare every clip; a request with a bad one fails alone.
+  struct Prepared {
+    std::shared_ptr<const PreparedMotion> content, style, trajectory, hip_from;
+    const NamedStyle* named = nullptr;
+  };
+  std::vector<Result<StylizedMotion>> results(requests.size(), Status::Error("not run"));
+  std::vector<Prepared> prepared(requests.size());
+  std::vector<size_t> runnable;
+  for (size_t i = 0; i < requests.size(); ++i) {
+    const TransferRequest& r = requests[i];
+    Prepared& p = prepared[i];
+    const auto take = [&](const MotionInput& input, const std::string& what,
+                          std::shared_ptr<const PreparedMotion>* out) {
+      auto motion = impl_->prepare(input);
+      if (!motion.ok()) {
+        results[i] = Status::Error(what + ": " + motion.message());
+        return false;
+      }
+      *out = motion.value();
+      return true;
+    };
+    if (Status s = check_factors(r.factors, r.speed_scale); !s.ok()) {
+      results[i] = s;
+      continue;
+    }
+    if (!take(r.content, "content", &p.content)) continue;
+    if (r.style.clip) {
+      if (!take(*r.style.clip, "style", &p.style)) continue;
+    } else {
+      auto it = impl_->styles.find(r.style.name);
+      if (it == impl_->styles.end()) {
+        results[i] = Status::Error("unknown style name '" + r.style.name + "'");
+        continue;
+      }
+      p.named = &it->second;
+    }
+    if (r.trajectory && !take(*r.trajectory, "trajectory", &p.trajectory)) continue;
+    if (r.hip_from) {
+      if (!take(*r.hip_from, "hip_from", &p.hip_from)) continue;
+      if (Status s = check_hip_source(*p.content, *p.hip_from); !s.ok()) {
+        results[i] = s;
+        continue;
+      }
+    }
+    runnable.push_back(i);
+  }
+  if (runnable.empty()) return results;
+
+  // Encode every distinct clip's windows together.
+  std::vector<const PreparedMotion*> motions;
+  std::map<const PreparedMotion*, size_t> index;
+  const auto add = [&](const std::shared_ptr<const PreparedMotion>& m) {
+    if (m && !index.count(m.get())) {
+      index[m.get()] = motions.size();
+      motions.push_back(m.get());
+    }
+  };
+  for (size_t i : runnable) {
+    add(prepared[i].content);
+    add(prepared[i].style);
+    add(prepared[i].trajectory);
+  }
+  const std::vector<WindowCodes> codes = impl_->encode(motions);
+
+  std::vector<TransferJob> jobs;
+  for (size_t i : runnable) {
+    const Prepared& p = prepared[i];
+    const WindowCodes* target = p.named ? &p.named->codes : &codes[index.at(p.style.get())];
+    const WindowCodes* trajectory = p.trajectory ? &codes[index.at(p.trajectory.get())] : target;
+    jobs.push_back({p.content.get(), &codes[index.at(p.content.get())], target->mean_style(), target, trajectory,
+                    p.hip_from.get(), requests[i].factors, requests[i].speed_scale});
+  }
+  const std::vector<GeneratedMotion> generated = run_transfer_jobs(*impl_, jobs);
+  for (size_t k = 0; k < runnable.size(); ++k) {
+    results[runnable[k]] = impl_->finish(*prepared[runnable[k]].content, generated[k]);
+  }
+  return results;
+}
+
+Result<StylizedMotion> Stylizer::transfer(const TransferRequest& request) const {
+  return std::move(transfer(std::vector<TransferRequest>{request})[0]);
+}
+
+Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateRequest& request) const {
+  if (request.steps.empty()) return Status::Error("steps: at least one step is needed");
+  for (const StyleFactors& f : request.steps) {
+    if (Status s = check_factors(f, request.speed_scale); !s.ok()) return Status::Error("steps: " + s.message());
+  }
+  torch::InferenceMode inference;
+  auto content = impl_->prepare(request.content);
+  if (!content.ok()) return Status::Error("content: " + content.message());
+  std::shared_ptr<const PreparedMotion> target;
+  const NamedStyle* named = nullptr;
+  if (request.target.clip) {
+    auto t = impl_->prepare(*request.target.clip);
+    if (!t.ok()) return Status::Error("target: " + t.message());
+    target = t.value();
+  } else {
+    auto it = impl_->styles.find(request.target.name);
+    if (it == impl_->styles.end()) return Status::Error("unknown style name '" + request.target.name + "'");
+    named = &it->second;
+  }
+  std::vector<const PreparedMotion*> motions{content.value().get()};
+  if (target) motions.push_back(target.get());
+  const std::vector<WindowCodes> codes = impl_->encode(motions);
+  const WindowCodes& target_codes = target ? codes[1] : named->codes;
+  std::vector<TransferJob> jobs;
+  for (const StyleFactors& f : request.steps) {
+    jobs.push_back({content.value().get(), &codes[0], target_codes.mean_style(), &target_codes, &target_codes,
+                    nullptr, f, request.speed_scale});
+  }
+  std::vector<StylizedMotion> out;
+  for (const GeneratedMotion& g : run_transfer_jobs(*impl_, jobs)) {
+    auto result = impl_->finish(*content.value(), g);
+    if (!result.ok()) return result.status();
+    out.push_back(std::move(result.value()));
+  }
+  return out;
+}
+
+std::vector<Result<StylizedMotion>> Stylizer::project(const std::vector<ProjectRequest>& requests) const {
+  torch::InferenceMode inference;
+  std::vector<Result<StylizedMotion>> results(requests.size(), Status::Error("not run"));
+  std::vector<std::shared_ptr<const PreparedMotion>> motions(requests.size()), hips(requests.size());
+  std::vector<const PreparedMotion*> runnable;
+  std::vector<size_t> runnable_index;
+  for (size_t i = 0; i < requests.size(); ++i) {
+    if (Status s = check_factors({}, requests[i].speed_scale); !s.ok()) {
+      results[i] = s;
+      continue;
+    }
+    auto m = impl_->prepare(requests[i].motion);
+    if (!m.ok()) {
+      results[i] = Status::Error("motion: " + m.message());
+      continue;
+    }
+    motions[i] = m.value();
+    if (requests[i].hip_from) {
+      auto h = impl_->prepare(*requests[i].hip_from);
+      if (!h.ok()) {
+        results[i] = Status::Error("hip_from: " + h.message());
+        continue;
+      }
+      if (Status s = check_hip_source(*motions[i], *h.value()); !s.ok()) {
+        results[i] = s;
+        continue;
+      }
+      hips[i] = h.value();
+    }
+    runnable.push_back(motions[i].get());
+    runnable_index.push_back(i);
+  }
+  if (runnable.empty()) return results;
+  const std::vector<torch::Tensor> latents = impl_->encode_latents(runnable);
+  std::vector<torch::Tensor> hip_parts;
+  for (size_t k = 0; k < runnable.size(); ++k) {
+    const size_t i = runnable_index[k];
+    torch::Tensor h = hips[i] ? impl_->hip_windows(*hips[i], runnable[k]->plan) : impl_->hip_windows(*runnable[k]);
+    h.slice(2, 0, 3).mul_(requests[i].speed_scale);
+    hip_parts.push_back(h);
+  }
+  const torch::Tensor hip = torch::cat(hip_parts, 0);
+  const torch::Tensor features = impl_->decode_manifold(hip, torch::cat(latents, 0));
+  int64_t row = 0;
+  for (size_t k = 0; k < runnable.size(); ++k) {
+    const int64_t n = runnable[k]->plan.count();
+    const GeneratedMotion g =
+        impl_->blend(runnable[k]->plan, features.slice(0, row, row + n), hip.slice(0, row, row + n));
+    results[runnable_index[k]] = impl_->finish(*runnable[k], g);
+    row += n;
+  }
+  return results;
+}
+
+Result<StylizedMotion> Stylizer::project(const ProjectRequest& request) const {
+  return std::move(project(std::vector<ProjectRequest>{request})[0]);
+}
+
+Result<StyleScores> Stylizer::classify_style(const MotionInput& motion) const {
+  torch::InferenceMode inference;
+  auto m = impl_->prepare(motion);
+  if (!m.ok()) return m.status();
+  nn::StyleClassifier classifier = impl_->bundle->style_classifier();
+  const torch::Tensor windows = impl_->feature_windows(*m.value());
+  const torch::Tensor probabilities =
+      torch::softmax(impl_->in_batches(windows.size(0), [&](int64_t begin, int64_t end) {
+        return std::vector<torch::Tensor>{classifier->forward(windows.slice(0, begin, end))};
+      })[0], 1).mean(0);
+  StyleScores scores;
+  const auto& labels = style_labels();
+  for (size_t s = 0; s < labels.size(); ++s) {
+    scores.scores.emplace_back(labels[s], probabilities[static_cast<int64_t>(s)].item<double>());
+  }
+  scores.predicted = labels[probabilities.argmax().item<int64_t>()];
+  return scores;
+}
+
+Result<ContactLabels> Stylizer::contacts(const MotionInput& motion) const {
+  auto m = impl_->prepare(motion);
+  if (!m.ok()) return m.status();
+  return detect_clip_contacts(motion.clip, motion.names, m.value()->position_scale);
+}
+
+Result<ContactLabels> Stylizer::hip_contacts(const MotionInput& motion) const {
+  torch::InferenceMode inference;
+  auto m = impl_->prepare(motion);
+  if (!m.ok()) return m.status();
+  const PreparedMotion& p = *m.value();
+  const torch::Tensor hip = torch::from_blob(const_cast<float*>(p.hip.data()), {1, p.frames(), 4});
+  const torch::Tensor down = (impl_->bundle->contact_net()->forward(hip)[0] > 0).to(torch::kUInt8).contiguous();
+  const uint8_t* d = down.data_ptr<uint8_t>();
+  // Back to the clip's own frames: the nearest model frame of each.
+  ContactLabels out(motion.clip.frames);
+  for (int f = 0; f < motion.clip.frames; ++f) {
+    const int t = std::clamp(static_cast<int>(std::lround(f * motion.clip.frame_time / kModelFrameTime)), 0,
+                             p.frames() - 1);
+    out[f] = {d[t * 2], d[t * 2 + 1]};
+  }
+  return out;
+}
+
+}  // namespace motionstyle

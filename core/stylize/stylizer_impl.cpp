@@ -1,0 +1,131 @@
+#include "core/stylize/stylizer_impl.h"
+
+namespace motionstyle {
+namespace {
+
+torch::Tensor windows_of(const WindowPlan& plan, const std::vector<float>& values, int dimension) {
+  torch::Tensor out = torch::empty({plan.count(), plan.window(), dimension});
+  float* data = out.data_ptr<float>();
+  for (int k = 0; k < plan.count(); ++k) {
+    plan.extract(values.data(), dimension, k, data + static_cast<size_t>(k) * plan.window() * dimension);
+  }
+  return out;
+}
+
+std::vector<float> blend_windows(const WindowPlan& plan, const torch::Tensor& windows) {
+  const torch::Tensor w = windows.contiguous();
+  const int dimension = static_cast<int>(w.size(2));
+  std::vector<float> out(static_cast<size_t>(plan.frames()) * dimension, 0.f);
+  const float* data = w.data_ptr<float>();
+  for (int k = 0; k < plan.count(); ++k) {
+    plan.accumulate(data + static_cast<size_t>(k) * plan.window() * dimension, dimension, k, out.data());
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<std::shared_ptr<const PreparedMotion>> Stylizer::Impl::prepare(const MotionInput& input) const {
+  return prepare_motion(input.clip, input.names, scaling, bundle->window(), options.overlap);
+}
+
+torch::Tensor Stylizer::Impl::feature_windows(const PreparedMotion& motion) const {
+  return windows_of(motion.plan, motion.features, scaling.features->dimension());
+}
+
+torch::Tensor Stylizer::Impl::hip_windows(const PreparedMotion& motion) const {
+  return windows_of(motion.plan, motion.hip, 4);
+}
+
+torch::Tensor Stylizer::Impl::hip_windows(const PreparedMotion& source, const WindowPlan& layout) const {
+  return windows_of(layout, source.hip, 4);
+}
+
+std::vector<torch::Tensor> Stylizer::Impl::in_batches(
+    int64_t rows, const std::function<std::vector<torch::Tensor>(int64_t, int64_t)>& pass) const {
+  std::vector<std::vector<torch::Tensor>> parts;
+  for (int64_t begin = 0; begin < rows; begin += options.max_batch) {
+    parts.push_back(pass(begin, std::min(rows, begin + options.max_batch)));
+  }
+  std::vector<torch::Tensor> out;
+  if (parts.empty()) return out;
+  for (size_t i = 0; i < parts[0].size(); ++i) {
+    std::vector<torch::Tensor> pieces;
+    for (const auto& p : parts) pieces.push_back(p[i]);
+    out.push_back(torch::cat(pieces, 0));
+  }
+  return out;
+}
+
+std::vector<WindowCodes> Stylizer::Impl::encode(const std::vector<const PreparedMotion*>& motions) const {
+  std::vector<torch::Tensor> features, hips;
+  for (const PreparedMotion* m : motions) {
+    features.push_back(feature_windows(*m));
+    hips.push_back(hip_windows(*m));
+  }
+  const torch::Tensor all_features = torch::cat(features, 0), all_hips = torch::cat(hips, 0);
+  nn::TransferNet net = bundle->transfer_net();
+  nn::ContactNet contact_net = bundle->contact_net();
+  const auto codes = in_batches(all_features.size(0), [&](int64_t begin, int64_t end) {
+    const torch::Tensor f = all_features.slice(0, begin, end), h = all_hips.slice(0, begin, end);
+    return std::vector<torch::Tensor>{net->encode_style(f),
+                                      net->encode_contact_timing(torch::sigmoid(contact_net->forward(h)), h),
+                                      net->encode_trajectory(h)};
+  });
+  std::vector<WindowCodes> out;
+  int64_t row = 0;
+  for (const PreparedMotion* m : motions) {
+    const int64_t n = m->plan.count();
+    out.push_back({codes[0].slice(0, row, row + n), codes[1].slice(0, row, row + n), codes[2].slice(0, row, row + n)});
+    row += n;
+  }
+  return out;
+}
+
+std::vector<torch::Tensor> Stylizer::Impl::encode_latents(const std::vector<const PreparedMotion*>& motions) const {
+  std::vector<torch::Tensor> features, hips;
+  for (const PreparedMotion* m : motions) {
+    features.push_back(feature_windows(*m));
+    hips.push_back(hip_windows(*m));
+  }
+  const torch::Tensor all_features = torch::cat(features, 0), all_hips = torch::cat(hips, 0);
+  nn::Manifold manifold = bundle->manifold();
+  const torch::Tensor latents = in_batches(all_features.size(0), [&](int64_t begin, int64_t end) {
+    return std::vector<torch::Tensor>{
+        manifold->encode(all_features.slice(0, begin, end), all_hips.slice(0, begin, end)).mean};
+  })[0];
+  std::vector<torch::Tensor> out;
+  int64_t row = 0;
+  for (const PreparedMotion* m : motions) {
+    out.push_back(latents.slice(0, row, row + m->plan.count()));
+    row += m->plan.count();
+  }
+  return out;
+}
+
+torch::Tensor Stylizer::Impl::decode_manifold(const torch::Tensor& hip, const torch::Tensor& latent) const {
+  nn::Manifold manifold = bundle->manifold();
+  return in_batches(hip.size(0), [&](int64_t begin, int64_t end) {
+    return std::vector<torch::Tensor>{manifold->decode(hip.slice(0, begin, end), latent.slice(0, begin, end))};
+  })[0];
+}
+
+GeneratedMotion Stylizer::Impl::blend(const WindowPlan& plan, const torch::Tensor& features,
+                                      const torch::Tensor& hip) const {
+  GeneratedMotion out;
+  out.features = blend_windows(plan, features);
+  scaling.features->denormalize(out.features.data(), plan.frames());
+  out.hip = hip_from_normalised(blend_windows(plan, hip), scaling.hip_scale);
+  return out;
+}
+
+Result<StylizedMotion> Stylizer::Impl::finish(const PreparedMotion& input, const GeneratedMotion& motion) const {
+  StylizedMotion out;
+  out.clip = reconstruct_clip(input.analysis, motion, input.names, input.position_scale);
+  auto contacts = detect_clip_contacts(out.clip, input.names, input.position_scale);
+  if (!contacts.ok()) return contacts.status();
+  out.contacts = std::move(contacts.value());
+  return out;
+}
+
+}  // namespace motionstyle

@@ -1,0 +1,61 @@
+// The engine's insides, shared by its source files: the networks, the normalisation and the
+// bundled styles, and the batched window passes every operation is built from.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <functional>
+#include <map>
+
+#include "core/nn/model_bundle.h"
+#include "core/stylize/prepared_motion.h"
+#include "core/stylize/stylizer.h"
+
+namespace motionstyle {
+
+// The three codes of each window of one motion.
+struct WindowCodes {
+  torch::Tensor style;           // [W, style_dim]
+  torch::Tensor contact_timing;  // [W, C, T/4]
+  torch::Tensor trajectory;      // [W, C, T/4]
+  torch::Tensor mean_style() const { return style.mean(0); }
+};
+
+struct NamedStyle {
+  std::shared_ptr<const PreparedMotion> motion;
+  WindowCodes codes;
+};
+
+struct Stylizer::Impl {
+  std::shared_ptr<const nn::ModelBundle> bundle;
+  ModelScaling scaling;
+  StylizerOptions options;
+  std::map<std::string, NamedStyle> styles;
+
+  Result<std::shared_ptr<const PreparedMotion>> prepare(const MotionInput& input) const;
+
+  // Every window of `motion` as a [W, T, dim] tensor: its normalised features or hip velocity.
+  torch::Tensor feature_windows(const PreparedMotion& motion) const;
+  torch::Tensor hip_windows(const PreparedMotion& motion) const;
+  // The hip velocity of `source` cut by the windows of `layout` (source at least as long).
+  torch::Tensor hip_windows(const PreparedMotion& source, const WindowPlan& layout) const;
+
+  // Runs `pass` over rows [begin, end) of `rows` rows, at most max_batch at a time, and
+  // concatenates each of its outputs.
+  std::vector<torch::Tensor> in_batches(
+      int64_t rows, const std::function<std::vector<torch::Tensor>(int64_t, int64_t)>& pass) const;
+
+  // The codes of every window of each motion, all windows sharing batches.
+  std::vector<WindowCodes> encode(const std::vector<const PreparedMotion*>& motions) const;
+  // The manifold's latent mean of every window of each motion.
+  std::vector<torch::Tensor> encode_latents(const std::vector<const PreparedMotion*>& motions) const;
+  // Manifold decoding of [N, T, 4] hip and [N, K, L] latents, batched: [N, T, F].
+  torch::Tensor decode_manifold(const torch::Tensor& hip, const torch::Tensor& latent) const;
+
+  // Window outputs ([W, T, F] features, [W, T, 4] hip, normalised) blended over the plan.
+  GeneratedMotion blend(const WindowPlan& plan, const torch::Tensor& features, const torch::Tensor& hip) const;
+  // A generated motion on the input's skeleton, with its detected contacts.
+  Result<StylizedMotion> finish(const PreparedMotion& input, const GeneratedMotion& motion) const;
+};
+
+}  // namespace motionstyle

@@ -1,0 +1,87 @@
+#include <gtest/gtest.h>
+
+#include "stylizer_test_support.h"
+
+namespace motionstyle::testing {
+namespace {
+
+constexpr const char* kWalk = "dataset-2_walk_normal_001";
+
+TEST(EditContacts, SwitchingLegsMovesTheContactsTowardTheRequest) {
+  const MotionInput motion = sample_input(kWalk);
+  auto own = bundled_stylizer().contacts(motion);
+  ASSERT_TRUE(own.ok());
+  ContactLabels swapped = own.value();
+  for (auto& c : swapped) std::swap(c[0], c[1]);
+  ContactEditRequest request{motion, swapped, {}};
+  auto result = bundled_stylizer().edit_contacts(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  EXPECT_GT(result.value().agreement_after, result.value().agreement_before + 0.1);
+}
+
+TEST(EditContacts, AFootstepIsASwingThenAPlant) {
+  const MotionInput motion = sample_input(kWalk);
+  ContactEditRequest request{motion, std::nullopt, {{1, 100, 110}}};
+  request.iterations = 5;
+  auto result = bundled_stylizer().edit_contacts(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  const ContactLabels& wanted = result.value().requested;
+  for (int f = 90; f < 100; ++f) EXPECT_EQ(wanted[f][1], 0) << f;
+  for (int f = 100; f <= 110; ++f) EXPECT_EQ(wanted[f][1], 1) << f;
+  EXPECT_EQ(static_cast<int>(result.value().motion.contacts.size()), motion.clip.frames);
+}
+
+TEST(EditContacts, BadRequestsSayWhatIsWrong) {
+  const MotionInput motion = sample_input(kWalk);
+  ContactEditRequest request{motion, std::nullopt, {{0, 50, 20}}};
+  auto reversed = bundled_stylizer().edit_contacts(request);
+  ASSERT_FALSE(reversed.ok());
+  EXPECT_NE(reversed.message().find("footsteps[0]"), std::string::npos);
+  request.footsteps.clear();
+  request.contacts = ContactLabels(5);
+  auto wrong_length = bundled_stylizer().edit_contacts(request);
+  ASSERT_FALSE(wrong_length.ok());
+  EXPECT_NE(wrong_length.message().find("5 frames"), std::string::npos);
+}
+
+TEST(Project, KeepsTheMotionsPathAndContacts) {
+  const MotionInput motion = sample_input(kWalk);
+  auto result = bundled_stylizer().project(ProjectRequest{motion, 1.0, std::nullopt});
+  ASSERT_TRUE(result.ok()) << result.message();
+  const ClipAnalysis in = analysed(motion.clip), out = analysed(result.value().clip);
+  EXPECT_LT(trajectory_error(out.root, in.root).xz_cm, 2.0);
+  const ContactChangeCounts counts = count_contact_changes(out.contacts, in.contacts);
+  EXPECT_GE(counts.precision(), 0.7);
+  EXPECT_GE(counts.recall(), 0.8);
+  EXPECT_LT(mean_pose_distance(out.clip, motion.clip), 10.0);
+}
+
+TEST(Project, HipReplacementFollowsTheOtherClipsPath) {
+  const MotionInput motion = sample_input("dataset-2_walk_youthful_007");  // 212 frames.
+  const MotionInput other = sample_input("dataset-2_walk-turn-left_exhausted_004");
+  Clip cut = motion.clip;  // As long as the hip source (143 frames).
+  cut.frames = other.clip.frames;
+  cut.values.resize(static_cast<size_t>(cut.frames) * cut.stride());
+  auto result = bundled_stylizer().project(ProjectRequest{{cut, {}}, 1.0, other});
+  ASSERT_TRUE(result.ok()) << result.message();
+  const ClipAnalysis in = analysed(cut), source = analysed(other.clip), out = analysed(result.value().clip);
+  const RootTrajectory wanted = integrate_hip_velocity(source.hip, in.root.positions[0], in.root.yaw[0]);
+  EXPECT_LT(trajectory_error(out.root, wanted).xz_cm, 2.0);
+
+  // A hip source shorter than the motion is refused.
+  auto too_short = bundled_stylizer().project(ProjectRequest{motion, 1.0, other});
+  ASSERT_FALSE(too_short.ok());
+  EXPECT_NE(too_short.message().find("shorter"), std::string::npos);
+}
+
+TEST(ClassifyStyle, NamesTheStyleOfABundledStyleClip) {
+  auto scores = bundled_stylizer().classify_style(sample_input("dataset-2_walk_elderly_002"));
+  ASSERT_TRUE(scores.ok());
+  EXPECT_EQ(scores.value().predicted, "elderly");
+  double sum = 0;
+  for (const auto& [label, p] : scores.value().scores) sum += p;
+  EXPECT_NEAR(sum, 1.0, 1e-4);
+}
+
+}  // namespace
+}  // namespace motionstyle::testing

@@ -1,0 +1,142 @@
+#include <gtest/gtest.h>
+
+#include "core/motion/resample.h"
+#include "stylizer_test_support.h"
+
+namespace motionstyle::testing {
+namespace {
+
+constexpr const char* kWalk = "dataset-2_walk_normal_001";
+constexpr const char* kElderly = "dataset-2_walk_elderly_002";
+
+bool all_finite(const Clip& clip) {
+  return std::all_of(clip.values.begin(), clip.values.end(), [](double v) { return std::isfinite(v); });
+}
+
+TEST(Transfer, KeepsTheContentsSkeletonLengthAndRate) {
+  const MotionInput content = sample_input(kWalk);
+  TransferRequest request{content, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {}, 1.0};
+  auto result = bundled_stylizer().transfer(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  const StylizedMotion& out = result.value();
+  EXPECT_EQ(out.clip.skeleton, content.clip.skeleton);  // Hierarchy, offsets, channel order.
+  EXPECT_EQ(out.clip.frames, content.clip.frames);
+  EXPECT_DOUBLE_EQ(out.clip.frame_time, content.clip.frame_time);
+  EXPECT_EQ(out.clip.values.size(), content.clip.values.size());
+  EXPECT_TRUE(all_finite(out.clip));
+  EXPECT_EQ(static_cast<int>(out.contacts.size()), out.clip.frames);
+  EXPECT_GT(mean_pose_distance(out.clip, content.clip), 0.5);  // It did change something.
+}
+
+TEST(Transfer, StyleByClipWorksAndUnknownNamesFail) {
+  TransferRequest request{sample_input(kWalk), {sample_input(kElderly), ""}, std::nullopt, std::nullopt, {}, 1.0};
+  EXPECT_TRUE(bundled_stylizer().transfer(request).ok());
+  request.style = {std::nullopt, "grumpy"};
+  auto bad = bundled_stylizer().transfer(request);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("grumpy"), std::string::npos);
+  const auto names = bundled_stylizer().style_names();
+  EXPECT_EQ(names, bundled_stylizer().style_labels());  // One bundled clip per style label.
+}
+
+TEST(Transfer, FactorZeroGivesBackTheContentsContactsAndPath) {
+  const MotionInput content = sample_input(kWalk);
+  TransferRequest request{content, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {0, 0, 0}, 1.0};
+  auto result = bundled_stylizer().transfer(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  const ClipAnalysis in = analysed(content.clip), out = analysed(result.value().clip);
+  const ContactChangeCounts counts = count_contact_changes(out.contacts, in.contacts);
+  EXPECT_GE(counts.precision(), 0.7);
+  EXPECT_GE(counts.recall(), 0.8);
+  // The predicted H integrates with some drift: within 5% of the distance walked (~9 m here).
+  const TrajectoryError e = trajectory_error(out.root, in.root);
+  EXPECT_LT(e.xz_cm, 0.05 * path_length(in.root));
+  EXPECT_LT(e.angle_rad, 0.1);
+}
+
+TEST(Transfer, SpeedScaleChangesThePathLengthAndKeepsTheContacts) {
+  const MotionInput content = sample_input(kWalk);
+  TransferRequest request{content, {std::nullopt, "normal"}, std::nullopt, std::nullopt, {}, 1.0};
+  auto normal = bundled_stylizer().transfer(request);
+  request.speed_scale = 1.5;
+  auto fast = bundled_stylizer().transfer(request);
+  ASSERT_TRUE(normal.ok() && fast.ok());
+  const ClipAnalysis a = analysed(normal.value().clip), b = analysed(fast.value().clip);
+  EXPECT_NEAR(path_length(b.root) / path_length(a.root), 1.5, 0.1);
+  const ContactChangeCounts counts = count_contact_changes(b.contacts, a.contacts);
+  EXPECT_GE(counts.recall(), 0.6);
+}
+
+TEST(Transfer, InterpolationIsContinuousInTheFactor) {
+  InterpolateRequest request{sample_input(kWalk), {sample_input(kElderly), ""},
+                             {{0, 0, 0}, {0.45, 0, 0}, {0.5, 0, 0}, {0.55, 0, 0}, {1, 0, 0}}, 1.0};
+  auto result = bundled_stylizer().interpolate(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  const auto& steps = result.value();
+  ASSERT_EQ(steps.size(), 5u);
+  const double whole = mean_pose_distance(steps[0].clip, steps[4].clip);
+  EXPECT_GT(whole, 0.5);
+  EXPECT_LT(mean_pose_distance(steps[1].clip, steps[2].clip), 0.25 * whole);
+  EXPECT_LT(mean_pose_distance(steps[2].clip, steps[3].clip), 0.25 * whole);
+}
+
+TEST(Transfer, BatchedRequestsMatchSingleOnesAndFailAlone) {
+  const TransferRequest a{sample_input(kWalk), {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {}, 1.0};
+  const TransferRequest b{sample_input(kElderly), {std::nullopt, "youthful"}, std::nullopt, std::nullopt, {1, 1, 0}, 1.2};
+  TransferRequest bad = a;
+  bad.factors.style = 2.0;
+  const auto batched = bundled_stylizer().transfer(std::vector<TransferRequest>{a, bad, b});
+  ASSERT_EQ(batched.size(), 3u);
+  ASSERT_TRUE(batched[0].ok() && batched[2].ok());
+  EXPECT_FALSE(batched[1].ok());
+  auto single = bundled_stylizer().transfer(b);
+  ASSERT_TRUE(single.ok());
+  EXPECT_LT(mean_pose_distance(single.value().clip, batched[2].value().clip), 1e-3);
+}
+
+TEST(Transfer, OtherFrameRatesComeBackAtTheirOwnRate) {
+  const Clip at60 = resample(load_sample(kWalk), 1.0 / 60.0);
+  TransferRequest request{{at60, {}}, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {}, 1.0};
+  auto result = bundled_stylizer().transfer(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  EXPECT_DOUBLE_EQ(result.value().clip.frame_time, 1.0 / 60.0);
+  EXPECT_EQ(result.value().clip.frames, at60.frames);
+  EXPECT_TRUE(all_finite(result.value().clip));
+}
+
+TEST(Transfer, RejectsClipsTooShortOrMissingJoints) {
+  Clip short_clip = load_sample(kWalk);
+  short_clip.frames = 10;
+  short_clip.values.resize(static_cast<size_t>(10) * short_clip.stride());
+  TransferRequest request{{short_clip, {}}, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {}, 1.0};
+  auto too_short = bundled_stylizer().transfer(request);
+  ASSERT_FALSE(too_short.ok());
+  EXPECT_NE(too_short.message().find("too short"), std::string::npos) << too_short.message();
+
+  request.content = {load_sample(kWalk), JointNameMap(std::map<std::string, std::string>{{"Toes_L", "LeftToeBase"}})};
+  auto missing = bundled_stylizer().transfer(request);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.message().find("LeftToeBase"), std::string::npos) << missing.message();
+}
+
+TEST(Transfer, LongClipsHaveNoSeamsAtWindowBoundaries) {
+  const MotionInput content = sample_input(kElderly);  // 455 frames: 11 windows.
+  TransferRequest request{content, {std::nullopt, "youthful"}, std::nullopt, std::nullopt, {}, 1.0};
+  auto result = bundled_stylizer().transfer(request);
+  ASSERT_TRUE(result.ok());
+  const Stylizer& s = bundled_stylizer();
+  const WindowPlan plan(content.clip.frames, s.window(), s.options().overlap);
+  ASSERT_GT(plan.count(), 5);
+  const std::vector<double> jumps = frame_jumps(result.value().clip);
+  const double own_p99 = percentile(jumps, 0.99);
+  double boundary = 0;
+  for (int k = 1; k < plan.count(); ++k) {
+    for (int f : {plan.start(k), plan.start(k - 1) + plan.window() - 1}) {
+      for (int d = -1; d <= 1; ++d) boundary = std::max(boundary, jumps[std::clamp(f + d, 1, plan.frames() - 1)]);
+    }
+  }
+  EXPECT_LE(boundary, own_p99);
+}
+
+}  // namespace
+}  // namespace motionstyle::testing
