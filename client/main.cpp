@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "client/engine_commands.h"
 #include "client/inspect.h"
 
 namespace {
@@ -11,6 +12,10 @@ const char* kUsage =
     "usage: motionstyle COMMAND [ARGS]\n"
     "commands:\n"
     "  inspect CLIP.bvh [--json] [--plot OUT.svg]   summarise a clip and plot its hip-contact relation\n"
+    "  transfer --content A.bvh --style-name elderly -o OUT.bvh --local   restyle a clip\n"
+    "  interpolate --content A.bvh --target B.bvh --out-dir DIR --local    a sweep of one factor\n"
+    "  edit-contacts --motion A.bvh --swap-legs -o OUT.bvh --local         change the foot contacts\n"
+    "  project --motion A.bvh -o OUT.bvh --local                           clean up through the manifold\n"
     "Run 'motionstyle COMMAND --help' for a command's options.\n";
 
 }  // namespace
@@ -23,6 +28,10 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "inspect") return motionstyle::run_inspect(args);
+  if (command == "transfer") return motionstyle::run_transfer(args);
+  if (command == "interpolate") return motionstyle::run_interpolate(args);
+  if (command == "edit-contacts") return motionstyle::run_edit_contacts(args);
+  if (command == "project") return motionstyle::run_project(args);
   if (command == "-h" || command == "--help" || command == "help") {
     std::cout << kUsage;
     return 0;

@@ -7,3 +7,5 @@ scripts/setup.sh
   --benchmark_report_aggregates_only=true "$@"
 ./build/bench/nn_bench --benchmark_repetitions="${REPETITIONS:-3}" \
   --benchmark_report_aggregates_only=true "$@"
+./build/bench/stylize_bench --benchmark_repetitions="${REPETITIONS:-3}" \
+  --benchmark_report_aggregates_only=true "$@"

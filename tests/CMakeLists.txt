@@ -6,6 +6,8 @@ add_executable(motionstyle_tests
   core/metrics/contact_metrics_test.cpp
   core/metrics/foot_skating_test.cpp
   core/metrics/frechet_test.cpp
+  core/metrics/motion_fmd_test.cpp
+  core/metrics/trajectory_error_test.cpp
   core/motion/bvh_reader_test.cpp
   core/motion/bvh_writer_test.cpp
   core/motion/contacts_test.cpp
