@@ -25,6 +25,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(client)
+add_subdirectory(server)
 if(MOTIONSTYLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -101,6 +101,19 @@ std::vector<std::string> Stylizer::style_names() const {
   for (const auto& [name, style] : impl_->styles) names.push_back(name);
   return names;
 }
+double Stylizer::style_seconds(const std::string& name) const {
+  auto it = impl_->styles.find(name);
+  return it == impl_->styles.end() ? 0.0 : it->second.motion->frames() * kModelFrameTime;
+}
+
+std::vector<ModelDescription> Stylizer::models() const {
+  std::vector<ModelDescription> out;
+  for (const nn::CheckpointInfo& info : impl_->bundle->infos()) {
+    out.push_back({info.tag, static_cast<long>(info.steps), info.data_hash, info.hyper_parameters, info.training});
+  }
+  return out;
+}
+
 const std::vector<std::string>& Stylizer::style_labels() const { return impl_->bundle->styles(); }
 int Stylizer::window() const { return impl_->bundle->window(); }
 int Stylizer::windows_for(int frames) const {

@@ -102,6 +102,15 @@ struct StyleScores {
   std::vector<std::pair<std::string, double>> scores;  // Per style label, summing to 1.
 };
 
+// One network of the loaded model, as its file describes it.
+struct ModelDescription {
+  std::string tag;              // contact_net, manifold, style_classifier, transfer_net.
+  long steps = 0;
+  std::string data_hash;
+  std::string hyper_parameters;  // JSON object.
+  std::string training;          // JSON: losses, validation metrics, wall time, ...
+};
+
 struct StylizerOptions {
   int max_batch = 16;  // Windows per forward pass (bench/RESULTS.md: past ~8-16 it gets slower).
   int overlap = 20;    // Frames shared by neighbouring windows, blended with linear ramps.
@@ -136,8 +145,10 @@ class Stylizer {
   // motion's own contacts are compared with when there is no reference (the paper's *).
   Result<ContactLabels> hip_contacts(const MotionInput& motion) const;
 
-  // The bundled style clips' names (for {"name": ...}).
+  // The bundled style clips' names (for {"name": ...}), and each one's length in seconds.
   std::vector<std::string> style_names() const;
+  double style_seconds(const std::string& name) const;
+  std::vector<ModelDescription> models() const;
   // The style classifier's labels.
   const std::vector<std::string>& style_labels() const;
   int window() const;

@@ -1,0 +1,21 @@
+# The HTTP service over the engine. No libtorch headers here: only the engine's own.
+find_package(spdlog REQUIRED)
+# Debian builds cpp-httplib as a shared library (with its header's compile flags in pkg-config).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+add_library(motionstyle_server
+  batcher.cpp
+  config.cpp
+  json_fields.cpp
+  motion_codec.cpp
+  prometheus.cpp
+  service.cpp
+)
+target_link_libraries(motionstyle_server PUBLIC motionstyle_stylize nlohmann_json::nlohmann_json spdlog::spdlog
+                      PkgConfig::HTTPLIB)
+motionstyle_warnings(motionstyle_server)
+
+add_executable(motionstyle-server main.cpp)
+target_link_libraries(motionstyle-server PRIVATE motionstyle_server)
+motionstyle_warnings(motionstyle-server)

@@ -1,0 +1,206 @@
+#include "server/batcher.h"
+
+#include <cmath>
+
+namespace motionstyle::server {
+namespace {
+
+int model_frames(const Clip& clip) {
+  return static_cast<int>(std::floor(clip.frames * clip.frame_time * 30.0 + 1e-6));
+}
+
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+}  // namespace
+
+Batcher::Batcher(std::shared_ptr<const Stylizer> stylizer, const BatcherOptions& options, BatchObserver observer)
+    : stylizer_(std::move(stylizer)), options_(options), observer_(std::move(observer)) {
+  options_.workers = std::max(1, options_.workers);
+  options_.max_batch = std::max(1, options_.max_batch);
+  options_.max_queue = std::max(1, options_.max_queue);
+  for (int i = 0; i < options_.workers; ++i) workers_.emplace_back([this] { work(); });
+}
+
+Batcher::~Batcher() { stop(); }
+
+void Batcher::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  ready_.notify_all();
+  for (std::thread& t : workers_) {
+    if (t.joinable()) t.join();
+  }
+}
+
+int Batcher::queue_depth() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<int>(queue_.size());
+}
+
+bool Batcher::enqueue(Job job) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopping_ || static_cast<int>(queue_.size()) >= options_.max_queue) return false;
+    queue_.push_back(std::move(job));
+  }
+  ready_.notify_one();
+  return true;
+}
+
+std::optional<std::future<JobOutcome<StylizedMotion>>> Batcher::submit(TransferRequest request,
+                                                                     Clock::time_point deadline) {
+  auto job = std::make_unique<TransferJob>();
+  job->windows = stylizer_->windows_for(model_frames(request.content.clip));
+  job->request = std::move(request);
+  job->deadline = deadline;
+  job->queued = Clock::now();
+  auto future = job->promise.get_future();
+  if (!enqueue(std::move(job))) return std::nullopt;
+  return future;
+}
+
+std::optional<std::future<JobOutcome<StylizedMotion>>> Batcher::submit(ProjectRequest request,
+                                                                     Clock::time_point deadline) {
+  auto job = std::make_unique<ProjectJob>();
+  job->windows = stylizer_->windows_for(model_frames(request.motion.clip));
+  job->request = std::move(request);
+  job->deadline = deadline;
+  job->queued = Clock::now();
+  auto future = job->promise.get_future();
+  if (!enqueue(std::move(job))) return std::nullopt;
+  return future;
+}
+
+std::optional<std::future<JobOutcome<bool>>> Batcher::submit(std::function<void()> task, Clock::time_point deadline) {
+  auto job = std::make_unique<TaskJob>();
+  job->windows = 0;
+  job->request = std::move(task);
+  job->deadline = deadline;
+  job->queued = Clock::now();
+  auto future = job->promise.get_future();
+  if (!enqueue(std::move(job))) return std::nullopt;
+  return future;
+}
+
+std::vector<Batcher::Job> Batcher::take_batch(std::unique_lock<std::mutex>& lock) {
+  std::vector<Job> batch;
+  ready_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+  if (queue_.empty()) return batch;
+  batch.push_back(std::move(queue_.front()));
+  queue_.pop_front();
+  const size_t kind = batch[0].index();
+  if (kind == 2) return batch;  // Tasks run alone.
+  const auto windows_of = [](const Job& j) {
+    return std::visit([](const auto& p) { return p->windows; }, j);
+  };
+  int windows = windows_of(batch[0]);
+  const Clock::time_point until = Clock::now() + std::chrono::milliseconds(options_.max_delay_ms);
+  while (windows < options_.max_batch) {
+    // Same-kind jobs that fit, in arrival order.
+    for (auto it = queue_.begin(); it != queue_.end() && windows < options_.max_batch;) {
+      if (it->index() == kind && windows + windows_of(*it) <= options_.max_batch) {
+        windows += windows_of(*it);
+        batch.push_back(std::move(*it));
+        it = queue_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    if (windows >= options_.max_batch || stopping_ || Clock::now() >= until) break;
+    ready_.wait_until(lock, until);
+  }
+  return batch;
+}
+
+void Batcher::work() {
+  for (;;) {
+    std::vector<Job> batch;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      batch = take_batch(lock);
+      if (batch.empty()) return;  // Stopping and nothing left.
+    }
+    // Another worker may now gather what arrived meanwhile.
+    ready_.notify_one();
+    run_batch(batch);
+  }
+}
+
+namespace {
+
+// Runs `engine` on the requests of the jobs that are still wanted and fulfils every promise.
+template <typename JobPtr, typename Engine>
+void run_jobs(std::vector<JobPtr*>& jobs, Engine engine, const BatchObserver& observer) {
+  const Clock::time_point start = Clock::now();
+  using Request = decltype(jobs[0]->get()->request);
+  std::vector<Request> requests;
+  std::vector<JobPtr*> live;
+  for (JobPtr* j : jobs) {
+    if (start > (*j)->deadline) {
+      JobOutcome<StylizedMotion> expired;
+      expired.fate = JobFate::kExpired;
+      expired.queue_seconds = std::chrono::duration<double>(start - (*j)->queued).count();
+      (*j)->promise.set_value(std::move(expired));
+    } else {
+      requests.push_back(std::move((*j)->request));
+      live.push_back(j);
+    }
+  }
+  if (live.empty()) return;
+  std::vector<Result<StylizedMotion>> results;
+  try {
+    results = engine(requests);
+  } catch (const std::exception& e) {
+    results.assign(live.size(), Status::Error(std::string("internal error: ") + e.what()));
+  }
+  const Clock::time_point end = Clock::now();
+  int windows = 0;
+  for (size_t i = 0; i < live.size(); ++i) {
+    JobOutcome<StylizedMotion> outcome;
+    outcome.result = std::move(results[i]);
+    outcome.queue_seconds = std::chrono::duration<double>(start - (*live[i])->queued).count();
+    outcome.compute_seconds = std::chrono::duration<double>(end - start).count();
+    windows += (*live[i])->windows;
+    (*live[i])->promise.set_value(std::move(outcome));
+  }
+  if (observer) observer(windows, static_cast<int>(live.size()), std::chrono::duration<double>(end - start).count());
+}
+
+}  // namespace
+
+void Batcher::run_batch(std::vector<Job>& batch) {
+  if (batch[0].index() == 2) {
+    auto& job = std::get<2>(batch[0]);
+    const Clock::time_point start = Clock::now();
+    JobOutcome<bool> outcome;
+    outcome.queue_seconds = seconds_between(job->queued, start);
+    if (start > job->deadline) {
+      outcome.fate = JobFate::kExpired;
+    } else {
+      try {
+        job->request();
+        outcome.result = true;
+      } catch (const std::exception& e) {
+        outcome.result = Status::Error(std::string("internal error: ") + e.what());
+      }
+      outcome.compute_seconds = seconds_between(start, Clock::now());
+    }
+    job->promise.set_value(std::move(outcome));
+    return;
+  }
+  if (batch[0].index() == 0) {
+    std::vector<std::unique_ptr<TransferJob>*> jobs;
+    for (Job& j : batch) jobs.push_back(&std::get<0>(j));
+    run_jobs(jobs, [&](const std::vector<TransferRequest>& r) { return stylizer_->transfer(r); }, observer_);
+  } else {
+    std::vector<std::unique_ptr<ProjectJob>*> jobs;
+    for (Job& j : batch) jobs.push_back(&std::get<1>(j));
+    run_jobs(jobs, [&](const std::vector<ProjectRequest>& r) { return stylizer_->project(r); }, observer_);
+  }
+}
+
+}  // namespace motionstyle::server

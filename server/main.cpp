@@ -1,0 +1,77 @@
+// motionstyle-server: the engine behind HTTP/JSON (DESIGN.md section 6). Loads the models,
+// warms them up, then serves; SIGTERM or SIGINT stop new connections, finish what is in
+// flight and exit 0.
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "core/motion/bvh.h"
+#include "core/nn/threads.h"
+#include "server/config.h"
+#include "server/service.h"
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+void on_signal(int) { stop_requested = true; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace motionstyle;
+  using namespace motionstyle::server;
+  auto config = parse_server_config(std::vector<std::string>(argv + 1, argv + argc));
+  if (!config.ok()) {
+    std::cerr << config.message() << (config.message().back() == '\n' ? "" : "\n");
+    return 2;
+  }
+  const ServerConfig& c = config.value();
+  spdlog::set_pattern(R"({"time":"%Y-%m-%dT%H:%M:%S.%fZ","level":"%l",%v})", spdlog::pattern_time_type::utc);
+  nn::configure_threads(c.intra_op_threads);
+
+  auto stylizer = Stylizer::Load(c.models, {c.batcher.max_batch, 20});
+  if (!stylizer.ok()) {
+    spdlog::error("\"message\":\"{}\"", stylizer.message());
+    std::cerr << "motionstyle-server: " << stylizer.message() << "\n";
+    return 1;
+  }
+  Service service(stylizer.value(), c.batcher, c.service);
+  httplib::Server http;
+  http.new_task_queue = [] { return new httplib::ThreadPool(8); };
+  service.install(http);
+  const int port = c.port == 0 ? http.bind_to_any_port(c.host) : (http.bind_to_port(c.host, c.port) ? c.port : -1);
+  if (port < 0) {
+    std::cerr << "motionstyle-server: cannot listen on " << c.host << ":" << c.port << "\n";
+    return 1;
+  }
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, on_signal);
+  std::thread server([&] { http.listen_after_bind(); });
+  // Ready only once a real request has gone through every network.
+  const std::string warm_clip = (std::filesystem::path(c.models) / "styles" / (stylizer.value()->style_names().front() + ".bvh")).string();
+  auto clip = read_bvh_file(warm_clip);
+  const Status warm = clip.ok() ? service.warm_up(clip.value()) : clip.status();
+  if (!warm.ok()) {
+    std::cerr << "motionstyle-server: " << warm.message() << "\n";
+    http.stop();
+    server.join();
+    return 1;
+  }
+  std::cout << "listening on http://" << c.host << ":" << port << " (" << c.batcher.workers << " workers x "
+            << c.intra_op_threads << " threads, max batch " << c.batcher.max_batch << " windows)" << std::endl;
+  spdlog::info("\"message\":\"ready\",\"port\":{}", port);
+  while (!stop_requested) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // Drain: no new work, finish what was accepted.
+  service.set_ready(false);
+  http.stop();  // Closes the listener; in-flight handlers finish first.
+  server.join();
+  service.drain();
+  spdlog::info("\"message\":\"stopped\"");
+  return 0;
+}
