@@ -1,0 +1,188 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <future>
+#include <thread>
+
+#include "core/motion/bvh.h"
+#include "server_process.h"
+
+namespace motionstyle::testing {
+namespace {
+
+using nlohmann::json;
+
+const std::string& walk_bvh() {
+  static const std::string kText = read_text(sample_path("dataset-2_walk_normal_001"));
+  return kText;
+}
+
+ServerProcess& shared_server() {
+  static ServerProcess server({"--workers", "2", "--max-batch", "16"});
+  return server;
+}
+
+json post(const std::string& path, const json& body, int expected_status, httplib::Headers headers = {}) {
+  auto client = shared_server().client();
+  auto response = client->Post(path.c_str(), headers, body.dump(), "application/json");
+  EXPECT_TRUE(response) << path;
+  if (!response) return {};
+  EXPECT_EQ(response->status, expected_status) << path << ": " << response->body.substr(0, 300);
+  return json::parse(response->body, nullptr, false);
+}
+
+TEST(Server, HealthReadinessStylesAndModels) {
+  auto client = shared_server().client();
+  auto health = client->Get("/healthz");
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200);
+  auto ready = client->Get("/readyz");
+  ASSERT_TRUE(ready);
+  EXPECT_EQ(ready->status, 200);
+  auto styles = client->Get("/styles");
+  ASSERT_TRUE(styles);
+  const json s = json::parse(styles->body);
+  EXPECT_EQ(s["styles"].size(), 7u);
+  auto models = client->Get("/models");
+  ASSERT_TRUE(models);
+  EXPECT_EQ(json::parse(models->body)["models"].size(), 4u);
+}
+
+TEST(Server, TransferReturnsABvhOnTheContentsSkeleton) {
+  const json out = post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}}, 200);
+  ASSERT_TRUE(out.contains("motion"));
+  auto clip = parse_bvh(out["motion"]["bvh"].get<std::string>());
+  ASSERT_TRUE(clip.ok()) << clip.message();
+  auto content = parse_bvh(walk_bvh());
+  EXPECT_EQ(clip.value().frames, content.value().frames);
+  EXPECT_EQ(clip.value().skeleton->joint_count(), content.value().skeleton->joint_count());
+  EXPECT_EQ(out["contacts"].size(), static_cast<size_t>(clip.value().frames));
+}
+
+TEST(Server, ConcurrentBatchedResultsEqualUnbatchedOnes) {
+  const json body = {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "youthful"}}}};
+  const json alone = post("/transfer", body, 200);
+  std::vector<std::future<json>> results;
+  for (int i = 0; i < 32; ++i) results.push_back(std::async(std::launch::async, [&] { return post("/transfer", body, 200); }));
+  const Clip expected = parse_bvh(alone["motion"]["bvh"].get<std::string>()).value();
+  for (auto& r : results) {
+    const json j = r.get();
+    ASSERT_TRUE(j.contains("motion"));
+    const Clip got = parse_bvh(j["motion"]["bvh"].get<std::string>()).value();
+    ASSERT_EQ(got.values.size(), expected.values.size());
+    double worst = 0;
+    for (size_t i = 0; i < got.values.size(); ++i) worst = std::max(worst, std::fabs(got.values[i] - expected.values[i]));
+    EXPECT_LT(worst, 1e-3);  // Degrees and cm, printed with 6 decimals; batching reorders sums.
+  }
+}
+
+TEST(Server, EveryOtherEndpointAnswers) {
+  const json motion = {{"bvh", walk_bvh()}};
+  const json interp = post("/interpolate", {{"content", motion}, {"target", {{"name", "elderly"}}},
+                                            {"steps", {{{"style", 0.0}}, {{"style", 1.0}}}}}, 200);
+  EXPECT_EQ(interp["results"].size(), 2u);
+  const json project = post("/project", {{"motion", motion}, {"speed_scale", 1.2}}, 200);
+  EXPECT_TRUE(project.contains("motion"));
+  const json edit = post("/edit-contacts", {{"motion", motion}, {"footsteps", {{{"foot", "left"}, {"start", 100}, {"end", 110}}}},
+                                            {"iterations", 20}}, 200);
+  EXPECT_TRUE(edit.contains("agreement_after"));
+  const json metrics = post("/metrics", {{"motion", motion}, {"style", "normal"}}, 200);
+  EXPECT_GE(metrics["contact_precision"].get<double>(), 0.0);
+  EXPECT_TRUE(metrics["style"].contains("predicted"));
+}
+
+TEST(Server, BadInputGetsTheRightStatusAndNamesTheProblem) {
+  auto client = shared_server().client();
+  auto not_json = client->Post("/transfer", "{not json", "application/json");
+  ASSERT_TRUE(not_json);
+  EXPECT_EQ(not_json->status, 400);
+  EXPECT_EQ(json::parse(not_json->body)["error"]["code"], "invalid_json");
+
+  const json unknown = post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}, {"speed", 2}}, 400);
+  EXPECT_EQ(unknown["error"]["field"], "speed");
+  const json range = post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}},
+                                        {"factors", {{"style", 1.5}}}}, 400);
+  EXPECT_EQ(range["error"]["field"], "factors.style");
+  const json broken = post("/transfer", {{"content", {{"bvh", "HIERARCHY\nROOT Hips\n{\n"}}}, {"style", {{"name", "elderly"}}}}, 422);
+  EXPECT_NE(broken["error"]["message"].get<std::string>().find("line"), std::string::npos);
+  const json style = post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "grumpy"}}}}, 422);
+  EXPECT_EQ(style["error"]["code"], "unknown_style");
+  const json missing = post("/project", {{"motion", {{"bvh", walk_bvh()}, {"joint_map", {{"Toes_L", "LeftToe"}}}}}}, 422);
+  EXPECT_NE(missing["error"]["message"].get<std::string>().find("LeftToe"), std::string::npos);
+  auto no_route = client->Get("/nope");
+  ASSERT_TRUE(no_route);
+  EXPECT_EQ(no_route->status, 404);
+  // Still serving correctly afterwards.
+  post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}}, 200);
+}
+
+TEST(Server, RequestIdsAreEchoedOrMade) {
+  auto client = shared_server().client();
+  auto echoed = client->Get("/healthz", {{"X-Request-Id", "job-42"}});
+  ASSERT_TRUE(echoed);
+  EXPECT_EQ(echoed->get_header_value("X-Request-Id"), "job-42");
+  auto made = client->Get("/healthz");
+  ASSERT_TRUE(made);
+  EXPECT_EQ(made->get_header_value("X-Request-Id").size(), 16u);
+}
+
+TEST(Server, PrometheusMetricsCountRequests) {
+  post("/project", {{"motion", {{"bvh", walk_bvh()}}}}, 200);
+  auto text = shared_server().client()->Get("/metrics");
+  ASSERT_TRUE(text);
+  EXPECT_NE(text->body.find("motionstyle_requests_total{endpoint=\"project\",code=\"200\"}"), std::string::npos);
+  EXPECT_NE(text->body.find("motionstyle_batch_size_bucket"), std::string::npos);
+  EXPECT_NE(text->body.find("motionstyle_queue_depth"), std::string::npos);
+}
+
+TEST(ServerLimits, TooLargeBodiesGet413AndMissingKeys401) {
+  const std::string key_file = ::testing::TempDir() + "/keys.txt";
+  FILE* f = fopen(key_file.c_str(), "w");
+  fputs("secret-key\n", f);
+  fclose(f);
+  ServerProcess server({"--max-body-mb", "1", "--api-key-file", key_file, "--workers", "1"});
+  auto client = server.client();
+  const json body = {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}};
+  auto no_key = client->Post("/transfer", body.dump(), "application/json");
+  ASSERT_TRUE(no_key);
+  EXPECT_EQ(no_key->status, 401);
+  auto health = client->Get("/healthz");  // Health stays open.
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200);
+  auto ok = client->Post("/transfer", {{"X-API-Key", "secret-key"}}, body.dump(), "application/json");
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->status, 200);
+  const std::string huge(2 << 20, ' ');
+  auto too_large = client->Post("/transfer", {{"X-API-Key", "secret-key"}}, huge, "application/json");
+  ASSERT_TRUE(too_large);
+  EXPECT_EQ(too_large->status, 413);
+  EXPECT_EQ(server.stop(), 0);
+}
+
+TEST(ServerLimits, AFullQueueGets503AndAnExpiredDeadline504) {
+  ServerProcess server({"--workers", "1", "--max-queue", "1", "--max-batch", "1", "--max-delay-ms", "0"});
+  const json body = {{"content", {{"bvh", read_text(sample_path("dataset-2_walk_elderly_002"))}}}, {"style", {{"name", "elderly"}}}};
+  std::vector<std::future<int>> statuses;
+  for (int i = 0; i < 8; ++i) {
+    statuses.push_back(std::async(std::launch::async, [&] {
+      auto r = server.client()->Post("/transfer", body.dump(), "application/json");
+      return r ? r->status : -1;
+    }));
+  }
+  int overloaded = 0, done = 0;
+  for (auto& s : statuses) {
+    const int status = s.get();
+    overloaded += status == 503;
+    done += status == 200;
+  }
+  EXPECT_GT(overloaded, 0);
+  EXPECT_GT(done, 0);
+  auto expired = server.client()->Post("/transfer", {{"X-Request-Timeout-Ms", "1"}}, body.dump(), "application/json");
+  ASSERT_TRUE(expired);
+  EXPECT_EQ(expired->status, 504);
+  EXPECT_EQ(server.stop(), 0);
+}
+
+}  // namespace
+}  // namespace motionstyle::testing
