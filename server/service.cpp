@@ -25,6 +25,7 @@ void send_json(httplib::Response& response, int status, const json& body) {
 }
 
 void send_error(httplib::Response& response, const ApiError& e) {
+  if (e.code == "overloaded") response.set_header("Retry-After", "1");
   json error = {{"code", e.code}, {"message", e.what()}};
   if (!e.field.empty()) error["field"] = e.field;
   send_json(response, e.status, {{"error", error}});

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <future>
 #include <thread>
 
@@ -115,6 +116,35 @@ TEST(Server, BadInputGetsTheRightStatusAndNamesTheProblem) {
   EXPECT_EQ(no_route->status, 404);
   // Still serving correctly afterwards.
   post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}}, 200);
+}
+
+long resident_kb(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+TEST(Server, TheBadInputSuiteLeavesMemoryAndResultsAsTheyWere) {
+  const json good = {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}};
+  const json before = post("/transfer", good, 200);
+  for (int i = 0; i < 3; ++i) post("/transfer", good, 200);  // Let the allocator settle.
+  const long rss_before = resident_kb(shared_server().pid());
+  auto client = shared_server().client();
+  std::string truncated = walk_bvh().substr(0, walk_bvh().size() / 2);
+  for (int round = 0; round < 20; ++round) {
+    client->Post("/transfer", "{\"content\": ", "application/json");
+    post("/transfer", {{"content", {{"bvh", truncated}}}, {"style", {{"name", "elderly"}}}}, 422);
+    post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}, {"factors", {{"style", "x"}}}}, 400);
+    post("/project", {{"motion", {{"bvh", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 2\nFrame Time: 0.0333\n0 0 nan\n0 0 0\n"}}}}, 422);
+    post("/edit-contacts", {{"motion", {{"bvh", walk_bvh()}}}, {"contacts", {{0, 2}}}}, 400);
+  }
+  const json after = post("/transfer", good, 200);
+  const long rss_after = resident_kb(shared_server().pid());
+  EXPECT_EQ(after["motion"], before["motion"]);
+  EXPECT_LE(rss_after, rss_before * 1.10) << rss_before << " kB before, " << rss_after << " kB after";
 }
 
 TEST(Server, RequestIdsAreEchoedOrMade) {

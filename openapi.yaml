@@ -1,0 +1,130 @@
+openapi: 3.1.0
+info:
+  title: motionstyle
+  version: 0.1.0
+  description: |
+    Motion style transfer with separate control of style, foot-contact timing and trajectory
+    (Tang et al., SIGGRAPH Asia 2024). Motions travel as BVH text inside JSON (proto/motion.schema.json).
+    Every error body is proto/error.response.schema.json. Every response carries X-Request-Id
+    (the request's, when it sent one). Send bodies as application/json.
+    When the server has API keys, every route except /healthz, /readyz and GET /metrics needs
+    `X-API-Key: KEY` or `Authorization: Bearer KEY`.
+    `X-Request-Timeout-Ms` lowers the request's deadline (default 60 s): past it, 504.
+servers:
+  - url: http://127.0.0.1:8080
+components:
+  responses:
+    Error:
+      description: "400 bad JSON, field or header; 401 no or wrong API key; 413 body too large; 422 unusable motion; 503 overloaded or not ready (with Retry-After when overloaded); 504 deadline passed."
+      content:
+        application/json:
+          schema: {$ref: 'proto/error.response.schema.json'}
+    Stylized:
+      description: The motion on the input's skeleton and frame rate, with its detected contacts.
+      content:
+        application/json:
+          schema: {$ref: 'proto/stylized.response.schema.json'}
+paths:
+  /transfer:
+    post:
+      summary: Restyle a content clip; each factor interpolates content -> target.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: 'proto/transfer.request.schema.json'}
+      responses:
+        '200': {$ref: '#/components/responses/Stylized'}
+        default: {$ref: '#/components/responses/Error'}
+  /interpolate:
+    post:
+      summary: A sweep of factor values, decoded as one batch.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: 'proto/interpolate.request.schema.json'}
+      responses:
+        '200':
+          description: One result per step, each with its factors.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [results]
+                properties:
+                  results:
+                    type: array
+                    items: {$ref: 'proto/stylized.response.schema.json'}
+        default: {$ref: '#/components/responses/Error'}
+  /edit-contacts:
+    post:
+      summary: Solve the paper's Eq. 6 for the hip velocity that gives the wanted contacts, then decode it.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: 'proto/edit_contacts.request.schema.json'}
+      responses:
+        '200':
+          description: The edited motion, what was asked, and how close it came (agreement_before/after = share of foot-frames matching the request; contact_precision/recall on contact changes).
+          content:
+            application/json:
+              schema: {$ref: 'proto/stylized.response.schema.json'}
+        default: {$ref: '#/components/responses/Error'}
+  /project:
+    post:
+      summary: Encode and decode through the manifold (clean-up), optionally with scaled or replaced hip velocity.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: 'proto/project.request.schema.json'}
+      responses:
+        '200': {$ref: '#/components/responses/Stylized'}
+        default: {$ref: '#/components/responses/Error'}
+  /metrics:
+    post:
+      summary: Motion quality of a clip (contact precision/recall, foot skating, trajectory error against a reference, style).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: 'proto/metrics.request.schema.json'}
+      responses:
+        '200':
+          description: contact_precision, contact_recall (against the reference's contacts, else against f_delta of the motion's own hip velocity), foot_skating, trajectory_xz_cm and trajectory_angle (with a reference), style {predicted, scores, matches?}.
+          content:
+            application/json:
+              schema: {type: object, required: [contact_precision, contact_recall, foot_skating, style]}
+        default: {$ref: '#/components/responses/Error'}
+    get:
+      summary: Prometheus metrics (text format 0.0.4).
+      responses:
+        '200':
+          description: motionstyle_requests_total{endpoint,code}, motionstyle_request_duration_seconds, motionstyle_queue_duration_seconds, motionstyle_compute_duration_seconds, motionstyle_batch_size, motionstyle_batch_requests, motionstyle_queue_depth, motionstyle_model_info.
+          content:
+            text/plain: {schema: {type: string}}
+  /healthz:
+    get:
+      summary: The process is up.
+      responses:
+        '200': {description: '{"status": "ok"}'}
+  /readyz:
+    get:
+      summary: The models are loaded and warmed up, and the server is not draining.
+      responses:
+        '200': {description: '{"status": "ready"}'}
+        '503': {$ref: '#/components/responses/Error'}
+  /models:
+    get:
+      summary: The loaded networks (steps, data hash, hyper-parameters, training log), style labels, window, batching.
+      responses:
+        '200': {description: 'models, style_labels, window_frames, fps, max_batch, workers'}
+        default: {$ref: '#/components/responses/Error'}
+  /styles:
+    get:
+      summary: The named style clips bundled with the model, for {"style": {"name": ...}}.
+      responses:
+        '200': {description: 'styles: [{name, seconds}]'}
+        default: {$ref: '#/components/responses/Error'}
