@@ -214,5 +214,20 @@ TEST(ServerLimits, AFullQueueGets503AndAnExpiredDeadline504) {
   EXPECT_EQ(server.stop(), 0);
 }
 
+TEST(ServerLimits, SigtermFinishesWhatWasAcceptedAndExitsZero) {
+  ServerProcess server({"--workers", "1", "--max-batch", "4"});
+  const json body = {{"content", {{"bvh", read_text(sample_path("dataset-2_walk_elderly_002"))}}}, {"style", {{"name", "elderly"}}}};
+  std::vector<std::future<int>> statuses;
+  for (int i = 0; i < 6; ++i) {
+    statuses.push_back(std::async(std::launch::async, [&] {
+      auto r = server.client()->Post("/transfer", body.dump(), "application/json");
+      return r ? r->status : -1;
+    }));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // All six are in by now.
+  EXPECT_EQ(server.stop(), 0);
+  for (auto& s : statuses) EXPECT_EQ(s.get(), 200);  // None accepted was dropped.
+}
+
 }  // namespace
 }  // namespace motionstyle::testing
