@@ -110,7 +110,9 @@ std::vector<Batcher::Job> Batcher::take_batch(std::unique_lock<std::mutex>& lock
         ++it;
       }
     }
-    if (windows >= options_.max_batch || stopping_ || Clock::now() >= until) break;
+    // A lone request does not wait: at low load the delay would only add latency. Once requests
+    // arrive together, a few milliseconds more fill the batch.
+    if (batch.size() == 1 || windows >= options_.max_batch || stopping_ || Clock::now() >= until) break;
     ready_.wait_until(lock, until);
   }
   return batch;

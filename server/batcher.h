@@ -22,7 +22,7 @@ namespace motionstyle::server {
 struct BatcherOptions {
   int workers = 2;
   int max_batch = 16;    // Windows per forward pass.
-  int max_delay_ms = 5;  // How long a batch waits for more requests.
+  int max_delay_ms = 5;  // How long a batch of several requests waits for more (a lone one does not).
   int max_queue = 64;    // Requests waiting; beyond that, new ones are refused (503).
 };
 
