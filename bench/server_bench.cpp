@@ -72,6 +72,7 @@ std::pair<double, std::vector<double>> closed_loop(int port, const std::string& 
     threads.emplace_back([&, c] {
       httplib::Client client("127.0.0.1", port);
       client.set_read_timeout(60, 0);
+      client.set_tcp_nodelay(true);
       while (std::chrono::steady_clock::now() < end) {
         const auto t0 = std::chrono::steady_clock::now();
         auto r = client.Post("/transfer", body, "application/json");
@@ -99,6 +100,7 @@ std::vector<double> open_loop(int port, const std::string& body, double rate, do
     threads.emplace_back([&] {
       httplib::Client client("127.0.0.1", port);
       client.set_read_timeout(60, 0);
+      client.set_tcp_nodelay(true);
       for (int i = next++; i < total; i = next++) {
         const auto intended = start + Seconds(i / rate);
         std::this_thread::sleep_until(intended);
@@ -177,6 +179,7 @@ int main(int argc, char** argv) {
   {
     Running r(stylizer.value(), {cores, 16, 5, 256});
     httplib::Client client("127.0.0.1", r.port);
+    client.set_tcp_nodelay(true);
     long after_100 = 0;
     for (long i = 1; i <= requests; ++i) {
       client.Post("/transfer", body, "application/json");

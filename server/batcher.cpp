@@ -1,5 +1,6 @@
 #include "server/batcher.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace motionstyle::server {
@@ -98,11 +99,16 @@ std::vector<Batcher::Job> Batcher::take_batch(std::unique_lock<std::mutex>& lock
     return std::visit([](const auto& p) { return p->windows; }, j);
   };
   int windows = windows_of(batch[0]);
+  // On a CPU a bigger batch is only a little cheaper per window, so a batch never takes more
+  // than its share of the waiting work: the other workers get theirs and run in parallel.
+  int waiting = windows;
+  for (const Job& j : queue_) waiting += j.index() == kind ? windows_of(j) : 0;
+  const int limit = std::clamp((waiting + options_.workers - 1) / options_.workers, 1, options_.max_batch);
   const Clock::time_point until = Clock::now() + std::chrono::milliseconds(options_.max_delay_ms);
-  while (windows < options_.max_batch) {
+  while (windows < limit) {
     // Same-kind jobs that fit, in arrival order.
-    for (auto it = queue_.begin(); it != queue_.end() && windows < options_.max_batch;) {
-      if (it->index() == kind && windows + windows_of(*it) <= options_.max_batch) {
+    for (auto it = queue_.begin(); it != queue_.end() && windows < limit;) {
+      if (it->index() == kind && windows + windows_of(*it) <= limit) {
         windows += windows_of(*it);
         batch.push_back(std::move(*it));
         it = queue_.erase(it);
@@ -112,7 +118,7 @@ std::vector<Batcher::Job> Batcher::take_batch(std::unique_lock<std::mutex>& lock
     }
     // A lone request does not wait: at low load the delay would only add latency. Once requests
     // arrive together, a few milliseconds more fill the batch.
-    if (batch.size() == 1 || windows >= options_.max_batch || stopping_ || Clock::now() >= until) break;
+    if (batch.size() == 1 || windows >= limit || stopping_ || Clock::now() >= until) break;
     ready_.wait_until(lock, until);
   }
   return batch;

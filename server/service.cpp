@@ -354,6 +354,8 @@ Status Service::warm_up(const Clip& clip) {
 
 void Service::install(httplib::Server& http) {
   http.set_payload_max_length(options_.max_body_bytes);
+  // Small responses must not wait for the peer's delayed ACK (Nagle).
+  http.set_tcp_nodelay(true);
   http.Get("/healthz", wrap("healthz", false, [](const auto&, auto& res) { send_json(res, 200, {{"status", "ok"}}); }));
   http.Get("/readyz", wrap("readyz", false, [this](const auto&, auto& res) {
              if (!ready_) throw ApiError(503, "not_ready", "the models are still loading or the server is draining");
