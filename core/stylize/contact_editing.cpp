@@ -1,6 +1,7 @@
 // Contact editing (the paper's Eq. 6): find the hip velocity h' that minimises
-//   lambda |proj(h') - proj(h)|^2 + |f_delta(h') - c_t|^2 + sigma |h' - h|^2
-// from h' = h, with f_delta frozen, then decode h' through the manifold with the motion's own
+//   lambda |proj(h') - proj(h)|^2 + |f_delta(h') - c_t|^2 + sigma |h' - h0|^2
+// from h' = h0, with f_delta frozen (h0 = h, except around requested footsteps: see
+// footstep_start), then decode h' through the manifold with the motion's own
 // latent so that the legs follow the new timing.
 #include <algorithm>
 #include <cmath>
@@ -55,6 +56,49 @@ torch::Tensor contacts_at_model_rate(const ContactLabels& wanted, double source_
   return out;
 }
 
+// A starting hip velocity for footsteps: around each requested step, the hip velocity of one of
+// the motion's own steps of that foot (the stance run closest in length, with its swing in),
+// stretched to fit and blended in over a few frames. Eq. 6 then refines it. Starting from the
+// original h, the optimiser finds a nearby h that f_delta reads as a step but the manifold
+// does not; a real step's h is one the manifold knows.
+std::vector<float> footstep_start(const PreparedMotion& motion, const std::vector<Footstep>& steps) {
+  std::vector<float> hip = motion.hip;
+  const ContactLabels& own = motion.analysis.contacts;
+  const int frames = motion.frames();
+  const double to_model = motion.analysis.source_frame_time / kModelFrameTime;
+  constexpr int kAfter = 3, kBlend = 3;
+  for (const Footstep& step : steps) {
+    const int start = static_cast<int>(std::lround(step.start * to_model));
+    const int end = std::min(frames - 1, static_cast<int>(std::lround(step.end * to_model)));
+    // The donor: a stance run of the same foot with a swing before it.
+    int best_a = -1, best_b = -1;
+    for (int f = kSwingFrames; f < frames; ++f) {
+      if (!own[f][step.foot] || own[f - 1][step.foot]) continue;
+      int b = f;
+      while (b + 1 < frames && own[b + 1][step.foot]) ++b;
+      if (b + kAfter >= frames) continue;
+      if (best_a < 0 || std::abs((b - f) - (end - start)) < std::abs((best_b - best_a) - (end - start))) {
+        best_a = f;
+        best_b = b;
+      }
+    }
+    if (best_a < 0) continue;
+    const int donor_first = best_a - kSwingFrames, donor_last = best_b + kAfter;
+    const int first = std::max(0, start - kSwingFrames), last = std::min(frames - 1, end + kAfter);
+    for (int t = first; t <= last; ++t) {
+      const double u = last > first ? static_cast<double>(t - first) / (last - first) : 0.0;
+      const double d = donor_first + u * (donor_last - donor_first);
+      const int d0 = static_cast<int>(d), d1 = std::min(d0 + 1, frames - 1);
+      const double w = std::min({1.0, (t - first + 1.0) / kBlend, (last - t + 1.0) / kBlend});
+      for (int c = 0; c < 4; ++c) {
+        const double donor = motion.hip[d0 * 4 + c] * (1 - (d - d0)) + motion.hip[d1 * 4 + c] * (d - d0);
+        hip[t * 4 + c] = static_cast<float>(w * donor + (1 - w) * motion.hip[t * 4 + c]);
+      }
+    }
+  }
+  return hip;
+}
+
 double agreement(const ContactLabels& a, const ContactLabels& b) {
   const size_t n = std::min(a.size(), b.size());
   if (n == 0) return 0;
@@ -83,6 +127,9 @@ Result<ContactEditResult> Stylizer::edit_contacts(const ContactEditRequest& requ
   const int frames = motion.frames();
   const torch::Tensor target = contacts_at_model_rate(wanted.value(), motion.analysis.source_frame_time, frames);
   const torch::Tensor original = torch::from_blob(const_cast<float*>(motion.hip.data()), {1, frames, 4}).clone();
+  std::vector<float> start_values = motion.hip;
+  if (!request.contacts) start_values = footstep_start(motion, request.footsteps);
+  const torch::Tensor start = torch::from_blob(start_values.data(), {1, frames, 4}).clone();
   const auto& s = impl_->scaling.hip_scale;
   const torch::Tensor scale = torch::tensor(std::vector<float>(s.begin(), s.end())).view({1, 1, 4});
   nn::ContactNet contact_net = impl_->bundle->contact_net();
@@ -104,18 +151,18 @@ Result<ContactEditResult> Stylizer::edit_contacts(const ContactEditRequest& requ
     torch::optim::Adam optimiser({change}, torch::optim::AdamOptions(kLearningRate));
     for (int i = 0; i < request.iterations; ++i) {
       optimiser.zero_grad();
-      hip = original + smooth(change);
+      hip = start + smooth(change);
       const torch::Tensor path = nn::project_hip_path(hip * scale) / 10.0;
       // The contact term as cross-entropy on f_delta's logits rather than the squared error of
       // its probabilities: where the wanted contact is far from the current one the sigmoid is
       // saturated and the squared error has almost no gradient.
       const torch::Tensor loss = request.lambda * (path - original_path).pow(2).mean() +
                                  torch::binary_cross_entropy_with_logits(contact_net->forward(hip), target) +
-                                 request.sigma * (hip - original).pow(2).mean();
+                                 request.sigma * (hip - start).pow(2).mean();
       loss.backward();
       optimiser.step();
     }
-    hip = original + smooth(change);
+    hip = start + smooth(change);
   }
 
   torch::InferenceMode inference;

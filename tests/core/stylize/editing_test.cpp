@@ -7,6 +7,24 @@ namespace {
 
 constexpr const char* kWalk = "dataset-2_walk_normal_001";
 
+TEST(EditContacts, AFootstepInASwingPlantsTheFootWhereTheManifoldAloneDoesNot) {
+  const MotionInput motion = sample_input(kWalk);
+  auto own = bundled_stylizer().contacts(motion);
+  ASSERT_TRUE(own.ok());
+  // The middle of the walk's left swing at frames 131-148 (the right foot is planted).
+  for (int f = 131; f <= 147; ++f) ASSERT_EQ(own.value()[f][0], 0) << f;
+  ContactEditRequest request{motion, std::nullopt, {{0, 136, 142}}};
+  auto edited = bundled_stylizer().edit_contacts(request);
+  auto projected = bundled_stylizer().project(ProjectRequest{motion, 1.0, std::nullopt});
+  ASSERT_TRUE(edited.ok() && projected.ok());
+  int planted_edited = 0, planted_projected = 0;
+  for (int f = 136; f <= 142; ++f) {
+    planted_edited += edited.value().motion.contacts[f][0];
+    planted_projected += projected.value().contacts[f][0];
+  }
+  EXPECT_GT(planted_edited, planted_projected);
+}
+
 TEST(EditContacts, SwitchingLegsMovesTheContactsTowardTheRequest) {
   const MotionInput motion = sample_input(kWalk);
   auto own = bundled_stylizer().contacts(motion);
