@@ -1,6 +1,9 @@
 // Paths to the real fixtures the tests run on, and small helpers shared by the tests.
 #pragma once
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,6 +29,17 @@ inline const std::vector<std::string>& sample_names() {
       "dataset-2_walk-turn-left_exhausted_004", "dataset-2_walk-turn-right_feminine_002",
       "dataset-2_wave-both-hands_feminine_005", "dataset-2_raise-up-left-hand_masculine_001"};
   return kNames;
+}
+
+// A folder of this test process's own under the system temp folder. ctest runs the tests in
+// parallel processes, so fixed names directly in /tmp would collide between them.
+inline std::string scratch_dir() {
+  static const std::string kDir = [] {
+    const auto dir = std::filesystem::temp_directory_path() / ("motionstyle_test_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    return dir.string();
+  }();
+  return kDir;
 }
 
 // Reads a sample clip; fails the calling test if it does not parse.

@@ -167,7 +167,7 @@ TEST(Server, PrometheusMetricsCountRequests) {
 }
 
 TEST(ServerLimits, TooLargeBodiesGet413AndMissingKeys401) {
-  const std::string key_file = ::testing::TempDir() + "/keys.txt";
+  const std::string key_file = motionstyle::testing::scratch_dir() + "/keys.txt";
   FILE* f = fopen(key_file.c_str(), "w");
   fputs("secret-key\n", f);
   fclose(f);

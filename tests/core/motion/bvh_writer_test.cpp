@@ -70,7 +70,7 @@ TEST(BvhWriter, PosesRoundTripToTheSameChannelValuesAwayFromGimbalLock) {
 
 TEST(BvhWriter, WritesFileAtomically) {
   const Clip clip = testing::load_sample("dataset-2_run_active_003");
-  const std::string path = ::testing::TempDir() + "motionstyle_writer_test.bvh";
+  const std::string path = motionstyle::testing::scratch_dir() + "/motionstyle_writer_test.bvh";
   ASSERT_TRUE(write_bvh_file(path, clip).ok());
   EXPECT_FALSE(std::filesystem::exists(path + ".partial"));
   auto back = read_bvh_file(path);

@@ -9,6 +9,7 @@
 #include "core/nn/manifold.h"
 #include "core/nn/model_options.h"
 #include "checkpoint_fixtures.h"
+#include "test_support.h"
 
 namespace motionstyle::nn {
 namespace {
@@ -24,7 +25,7 @@ CheckpointInfo small_info(const std::string& tag, const std::string& hyper_param
   return info;
 }
 
-std::string temp(const std::string& name) { return (fs::path(::testing::TempDir()) / name).string(); }
+std::string temp(const std::string& name) { return (fs::path(motionstyle::testing::scratch_dir()) / name).string(); }
 
 TEST(Checkpoint, RoundTripIsBitExact) {
   torch::manual_seed(3);

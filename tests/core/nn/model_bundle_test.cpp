@@ -6,6 +6,7 @@
 
 #include "core/nn/model_options.h"
 #include "checkpoint_fixtures.h"
+#include "test_support.h"
 
 namespace motionstyle::nn {
 namespace {
@@ -18,7 +19,7 @@ CheckpointInfo info_for(const std::string& tag, const std::string& hyper_paramet
 
 // A bundle of small untrained models, written to a fresh folder.
 std::string write_bundle(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  const fs::path dir = fs::path(motionstyle::testing::scratch_dir()) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   ContactNet contact;

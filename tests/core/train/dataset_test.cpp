@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 // A Bandai-Namco style folder holding the sample clips.
 std::string make_layout() {
-  const fs::path root = fs::path(::testing::TempDir()) / "motionstyle_layout";
+  const fs::path root = fs::path(motionstyle::testing::scratch_dir()) / "motionstyle_layout";
   fs::remove_all(root);
   fs::create_directories(root / "data");
   for (const std::string& name : testing::sample_names()) {
@@ -38,7 +38,7 @@ TEST(DatasetIndex, ReadsTheBandaiNamcoLayout) {
 }
 
 TEST(DatasetIndex, ReadsACsvManifestWithRelativePaths) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "motionstyle_manifest";
+  const fs::path dir = fs::path(motionstyle::testing::scratch_dir()) / "motionstyle_manifest";
   fs::create_directories(dir / "clips");
   fs::copy_file(testing::sample_path("dataset-2_walk_normal_001"), dir / "clips" / "a.bvh",
                 fs::copy_options::overwrite_existing);

@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 DatasetIndex sample_index() {
-  const fs::path root = fs::path(::testing::TempDir()) / "motionstyle_cache_layout";
+  const fs::path root = fs::path(motionstyle::testing::scratch_dir()) / "motionstyle_cache_layout";
   fs::remove_all(root);
   fs::create_directories(root / "data");
   for (const std::string& name : testing::sample_names()) {
@@ -33,7 +33,7 @@ TEST(FeatureCache, BuildsSavesAndLoadsBitExact) {
   const CachedClip& walk = cache.value().clips[2];
   EXPECT_EQ(walk.features.size(), static_cast<size_t>(walk.frames) * 252);
 
-  const std::string path = (fs::path(::testing::TempDir()) / "motionstyle.cache").string();
+  const std::string path = (fs::path(motionstyle::testing::scratch_dir()) / "motionstyle.cache").string();
   ASSERT_TRUE(save_feature_cache(cache.value(), path).ok());
   auto loaded = load_feature_cache(path);
   ASSERT_TRUE(loaded.ok()) << loaded.message();
@@ -53,7 +53,7 @@ TEST(FeatureCache, BuildsSavesAndLoadsBitExact) {
 }
 
 TEST(FeatureCache, RejectsForeignTruncatedAndOtherVersionFiles) {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = motionstyle::testing::scratch_dir() + "/";
   EXPECT_NE(load_feature_cache(dir + "no-such.cache").message().find("cannot open"),
             std::string::npos);
   std::ofstream(dir + "foreign.cache") << "HIERARCHY\nROOT x\n";
@@ -82,7 +82,7 @@ TEST(FeatureCache, RejectsForeignTruncatedAndOtherVersionFiles) {
 
 TEST(FeatureCache, NamesTheClipThatFailsToRead) {
   DatasetIndex index = sample_index();
-  const std::string broken = (fs::path(::testing::TempDir()) / "broken.bvh").string();
+  const std::string broken = (fs::path(motionstyle::testing::scratch_dir()) / "broken.bvh").string();
   std::ofstream(broken) << "HIERARCHY\nROOT a\n{\n";
   index.clips[3].path = broken;
   auto cache = build_feature_cache(index, 2);

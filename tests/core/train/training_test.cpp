@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 const TrainingSet& sample_training_set() {
   static const TrainingSet set = [] {
-    const fs::path root = fs::path(::testing::TempDir()) / "motionstyle_training_layout";
+    const fs::path root = fs::path(motionstyle::testing::scratch_dir()) / "motionstyle_training_layout";
     fs::remove_all(root);
     fs::create_directories(root / "data");
     for (const std::string& name : testing::sample_names()) {
@@ -48,8 +48,8 @@ std::pair<double, double> first_and_last_loss(const std::string& csv, int n) {
 
 TrainerOptions options_for(const std::string& name, int64_t steps) {
   TrainerOptions o;
-  o.work_dir = (fs::path(::testing::TempDir()) / (name + "_work")).string();
-  o.out_dir = (fs::path(::testing::TempDir()) / (name + "_out")).string();
+  o.work_dir = (fs::path(motionstyle::testing::scratch_dir()) / (name + "_work")).string();
+  o.out_dir = (fs::path(motionstyle::testing::scratch_dir()) / (name + "_out")).string();
   fs::remove_all(o.work_dir);
   o.steps = steps;
   o.batch = 16;

@@ -50,7 +50,7 @@ TEST(TransferNet, MixingCodesInterpolatesEachFactorAlone) {
 
 TEST(Training, TransferNetLossFallsAgainstFrozenModels) {
   // A tiny frozen bundle built from the sample clips' statistics.
-  const fs::path root = fs::path(::testing::TempDir()) / "motionstyle_transfer";
+  const fs::path root = fs::path(motionstyle::testing::scratch_dir()) / "motionstyle_transfer";
   fs::remove_all(root);
   fs::create_directories(root / "layout" / "data");
   for (const std::string& name : testing::sample_names()) {
