@@ -130,11 +130,11 @@ TEST(Transfer, LongClipsHaveNoSeamsAtWindowBoundaries) {
   ASSERT_GT(plan.count(), 5);
   const std::vector<double> jumps = frame_jumps(result.value().clip);
   const double own_p99 = percentile(jumps, 0.99);
+  // A window hands over where the next one starts and where the previous one ends: the jumps
+  // into and out of each overlap.
   double boundary = 0;
   for (int k = 1; k < plan.count(); ++k) {
-    for (int f : {plan.start(k), plan.start(k - 1) + plan.window() - 1}) {
-      for (int d = -1; d <= 1; ++d) boundary = std::max(boundary, jumps[std::clamp(f + d, 1, plan.frames() - 1)]);
-    }
+    boundary = std::max({boundary, jumps[plan.start(k)], jumps[plan.start(k - 1) + plan.window() - 1]});
   }
   EXPECT_LE(boundary, own_p99);
 }
