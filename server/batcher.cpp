@@ -52,39 +52,33 @@ bool Batcher::enqueue(Job job) {
   return true;
 }
 
-std::optional<std::future<JobOutcome<StylizedMotion>>> Batcher::submit(TransferRequest request,
-                                                                     Clock::time_point deadline) {
-  auto job = std::make_unique<TransferJob>();
-  job->windows = stylizer_->windows_for(model_frames(request.content.clip));
+template <typename JobType>
+std::optional<std::future<JobOutcome<typename JobType::Result>>> Batcher::queue_job(
+    decltype(JobType::request) request, int windows, Clock::time_point deadline) {
+  auto job = std::make_unique<JobType>();
   job->request = std::move(request);
+  job->windows = windows;
   job->deadline = deadline;
   job->queued = Clock::now();
   auto future = job->promise.get_future();
   if (!enqueue(std::move(job))) return std::nullopt;
   return future;
+}
+
+std::optional<std::future<JobOutcome<StylizedMotion>>> Batcher::submit(TransferRequest request,
+                                                                     Clock::time_point deadline) {
+  const int windows = stylizer_->windows_for(model_frames(request.content.clip));
+  return queue_job<TransferJob>(std::move(request), windows, deadline);
 }
 
 std::optional<std::future<JobOutcome<StylizedMotion>>> Batcher::submit(ProjectRequest request,
                                                                      Clock::time_point deadline) {
-  auto job = std::make_unique<ProjectJob>();
-  job->windows = stylizer_->windows_for(model_frames(request.motion.clip));
-  job->request = std::move(request);
-  job->deadline = deadline;
-  job->queued = Clock::now();
-  auto future = job->promise.get_future();
-  if (!enqueue(std::move(job))) return std::nullopt;
-  return future;
+  const int windows = stylizer_->windows_for(model_frames(request.motion.clip));
+  return queue_job<ProjectJob>(std::move(request), windows, deadline);
 }
 
 std::optional<std::future<JobOutcome<bool>>> Batcher::submit(std::function<void()> task, Clock::time_point deadline) {
-  auto job = std::make_unique<TaskJob>();
-  job->windows = 0;
-  job->request = std::move(task);
-  job->deadline = deadline;
-  job->queued = Clock::now();
-  auto future = job->promise.get_future();
-  if (!enqueue(std::move(job))) return std::nullopt;
-  return future;
+  return queue_job<TaskJob>(std::move(task), 0, deadline);
 }
 
 std::vector<Batcher::Job> Batcher::take_batch(std::unique_lock<std::mutex>& lock) {

@@ -29,7 +29,7 @@ struct BatcherOptions {
 using Clock = std::chrono::steady_clock;
 
 // What happened to a job, for the HTTP layer to turn into a status code.
-enum class JobFate { kDone, kExpired, kStopped };
+enum class JobFate { kDone, kExpired };
 
 template <typename T>
 struct JobOutcome {
@@ -61,6 +61,7 @@ class Batcher {
  private:
   template <typename Request, typename T>
   struct Pending {
+    using Result = T;
     Request request;
     Clock::time_point deadline, queued;
     int windows;
@@ -72,6 +73,9 @@ class Batcher {
   using Job = std::variant<std::unique_ptr<TransferJob>, std::unique_ptr<ProjectJob>, std::unique_ptr<TaskJob>>;
 
   bool enqueue(Job job);
+  template <typename JobType>
+  std::optional<std::future<JobOutcome<typename JobType::Result>>> queue_job(decltype(JobType::request) request,
+                                                                           int windows, Clock::time_point deadline);
   void work();
   // Takes the next job and, if it batches, more of its kind up to max_batch windows.
   std::vector<Job> take_batch(std::unique_lock<std::mutex>& lock);

@@ -157,8 +157,4 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
   return out;
 }
 
-GeneratedMotion motion_of(const ClipAnalysis& input) {
-  return {input.features.values, input.hip};
-}
-
 }  // namespace motionstyle

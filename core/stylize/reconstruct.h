@@ -23,8 +23,4 @@ struct GeneratedMotion {
 Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, const JointNameMap& names,
                       double position_scale);
 
-// The input's own features, root and hip: what reconstruct_clip turns back into (almost) the
-// input; for baselines and tests.
-GeneratedMotion motion_of(const ClipAnalysis& input);
-
 }  // namespace motionstyle

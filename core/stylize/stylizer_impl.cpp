@@ -23,7 +23,28 @@ std::vector<float> blend_windows(const WindowPlan& plan, const torch::Tensor& wi
   return out;
 }
 
+// Rows [offset, offset + windows) of `all` for each motion in turn.
+std::vector<torch::Tensor> split_by_motion(const torch::Tensor& all, const std::vector<const PreparedMotion*>& motions) {
+  std::vector<torch::Tensor> out;
+  int64_t row = 0;
+  for (const PreparedMotion* m : motions) {
+    out.push_back(all.slice(0, row, row + m->plan.count()));
+    row += m->plan.count();
+  }
+  return out;
+}
+
 }  // namespace
+
+std::pair<torch::Tensor, torch::Tensor> Stylizer::Impl::all_windows(
+    const std::vector<const PreparedMotion*>& motions) const {
+  std::vector<torch::Tensor> features, hips;
+  for (const PreparedMotion* m : motions) {
+    features.push_back(feature_windows(*m));
+    hips.push_back(hip_windows(*m));
+  }
+  return {torch::cat(features, 0), torch::cat(hips, 0)};
+}
 
 Result<std::shared_ptr<const PreparedMotion>> Stylizer::Impl::prepare(const MotionInput& input) const {
   return prepare_motion(input.clip, input.names, scaling, bundle->window(), options.overlap);
@@ -58,12 +79,7 @@ std::vector<torch::Tensor> Stylizer::Impl::in_batches(
 }
 
 std::vector<WindowCodes> Stylizer::Impl::encode(const std::vector<const PreparedMotion*>& motions) const {
-  std::vector<torch::Tensor> features, hips;
-  for (const PreparedMotion* m : motions) {
-    features.push_back(feature_windows(*m));
-    hips.push_back(hip_windows(*m));
-  }
-  const torch::Tensor all_features = torch::cat(features, 0), all_hips = torch::cat(hips, 0);
+  const auto [all_features, all_hips] = all_windows(motions);
   nn::TransferNet net = bundle->transfer_net();
   nn::ContactNet contact_net = bundle->contact_net();
   const auto codes = in_batches(all_features.size(0), [&](int64_t begin, int64_t end) {
@@ -72,35 +88,21 @@ std::vector<WindowCodes> Stylizer::Impl::encode(const std::vector<const Prepared
                                       net->encode_contact_timing(torch::sigmoid(contact_net->forward(h)), h),
                                       net->encode_trajectory(h)};
   });
+  const auto style = split_by_motion(codes[0], motions), timing = split_by_motion(codes[1], motions),
+             trajectory = split_by_motion(codes[2], motions);
   std::vector<WindowCodes> out;
-  int64_t row = 0;
-  for (const PreparedMotion* m : motions) {
-    const int64_t n = m->plan.count();
-    out.push_back({codes[0].slice(0, row, row + n), codes[1].slice(0, row, row + n), codes[2].slice(0, row, row + n)});
-    row += n;
-  }
+  for (size_t i = 0; i < motions.size(); ++i) out.push_back({style[i], timing[i], trajectory[i]});
   return out;
 }
 
 std::vector<torch::Tensor> Stylizer::Impl::encode_latents(const std::vector<const PreparedMotion*>& motions) const {
-  std::vector<torch::Tensor> features, hips;
-  for (const PreparedMotion* m : motions) {
-    features.push_back(feature_windows(*m));
-    hips.push_back(hip_windows(*m));
-  }
-  const torch::Tensor all_features = torch::cat(features, 0), all_hips = torch::cat(hips, 0);
+  const auto [all_features, all_hips] = all_windows(motions);
   nn::Manifold manifold = bundle->manifold();
   const torch::Tensor latents = in_batches(all_features.size(0), [&](int64_t begin, int64_t end) {
     return std::vector<torch::Tensor>{
         manifold->encode(all_features.slice(0, begin, end), all_hips.slice(0, begin, end)).mean};
   })[0];
-  std::vector<torch::Tensor> out;
-  int64_t row = 0;
-  for (const PreparedMotion* m : motions) {
-    out.push_back(latents.slice(0, row, row + m->plan.count()));
-    row += m->plan.count();
-  }
-  return out;
+  return split_by_motion(latents, motions);
 }
 
 torch::Tensor Stylizer::Impl::decode_manifold(const torch::Tensor& hip, const torch::Tensor& latent) const {

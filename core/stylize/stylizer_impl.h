@@ -37,6 +37,8 @@ struct Stylizer::Impl {
   // Every window of `motion` as a [W, T, dim] tensor: its normalised features or hip velocity.
   torch::Tensor feature_windows(const PreparedMotion& motion) const;
   torch::Tensor hip_windows(const PreparedMotion& motion) const;
+  // Every window of all of `motions`, in order: features [N, T, F] and hip [N, T, 4].
+  std::pair<torch::Tensor, torch::Tensor> all_windows(const std::vector<const PreparedMotion*>& motions) const;
   // The hip velocity of `source` cut by the windows of `layout` (source at least as long).
   torch::Tensor hip_windows(const PreparedMotion& source, const WindowPlan& layout) const;
 
