@@ -17,6 +17,10 @@ find_package(Threads REQUIRED)
 # Found here, at the top, so that their imported targets are visible in every folder.
 find_package(Torch REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+# Debian builds cpp-httplib as a shared library (with its header's compile flags in pkg-config).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 # Our own code builds with warnings as errors; third-party headers are included as SYSTEM.
 function(motionstyle_warnings target)

@@ -1,16 +1,25 @@
-# The client's commands as a library, so that tests can call them in-process.
+# The client's commands as libraries, so that tests can call them in-process.
 add_library(motionstyle_client_lib
+  arguments.cpp
   inspect.cpp
   joint_map.cpp
+  output_file.cpp
+  request_bodies.cpp
   svg_plot.cpp
 )
 target_link_libraries(motionstyle_client_lib PUBLIC motionstyle_motion nlohmann_json::nlohmann_json)
 motionstyle_warnings(motionstyle_client_lib)
 
-# The commands that run the engine (libtorch) in-process, kept out of the library above so that
-# the client's quick tests build without it.
-add_library(motionstyle_client_engine engine_commands.cpp)
-target_link_libraries(motionstyle_client_engine PUBLIC motionstyle_client_lib motionstyle_stylize)
+# Talking to servers: single calls, batch jobs and load tests. No libtorch here.
+add_library(motionstyle_client_remote
+  server_pool.cpp
+)
+target_link_libraries(motionstyle_client_remote PUBLIC motionstyle_client_lib PkgConfig::HTTPLIB Threads::Threads)
+motionstyle_warnings(motionstyle_client_remote)
+
+# The clip commands, which can also run the engine (libtorch) in-process with --local.
+add_library(motionstyle_client_engine clip_commands.cpp)
+target_link_libraries(motionstyle_client_engine PUBLIC motionstyle_client_remote motionstyle_stylize)
 motionstyle_warnings(motionstyle_client_engine)
 
 add_executable(motionstyle main.cpp)

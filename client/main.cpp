@@ -3,19 +3,21 @@
 #include <string>
 #include <vector>
 
-#include "client/engine_commands.h"
+#include "client/clip_commands.h"
 #include "client/inspect.h"
 
 namespace {
 
 const char* kUsage =
     "usage: motionstyle COMMAND [ARGS]\n"
-    "commands:\n"
+    "commands (each runs on --server URL[,URL...] or in-process with --local):\n"
+    "  transfer --content A.bvh --style-name elderly -o OUT.bvh     restyle a clip\n"
+    "  interpolate --content A.bvh --target B.bvh --out-dir DIR     a sweep of one factor\n"
+    "  edit-contacts --motion A.bvh --swap-legs -o OUT.bvh          change the foot contacts\n"
+    "  project --motion A.bvh -o OUT.bvh                            clean up through the manifold\n"
+    "  metrics --motion A.bvh [--reference B.bvh]                   a clip's quality, as JSON\n"
+    "other commands:\n"
     "  inspect CLIP.bvh [--json] [--plot OUT.svg]   summarise a clip and plot its hip-contact relation\n"
-    "  transfer --content A.bvh --style-name elderly -o OUT.bvh --local   restyle a clip\n"
-    "  interpolate --content A.bvh --target B.bvh --out-dir DIR --local    a sweep of one factor\n"
-    "  edit-contacts --motion A.bvh --swap-legs -o OUT.bvh --local         change the foot contacts\n"
-    "  project --motion A.bvh -o OUT.bvh --local                           clean up through the manifold\n"
     "Run 'motionstyle COMMAND --help' for a command's options.\n";
 
 }  // namespace
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
   if (command == "interpolate") return motionstyle::run_interpolate(args);
   if (command == "edit-contacts") return motionstyle::run_edit_contacts(args);
   if (command == "project") return motionstyle::run_project(args);
+  if (command == "metrics") return motionstyle::run_metrics(args);
   if (command == "-h" || command == "--help" || command == "help") {
     std::cout << kUsage;
     return 0;

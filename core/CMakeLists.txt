@@ -63,6 +63,7 @@ add_library(motionstyle_stylize
   stylize/contact_editing.cpp
   stylize/evaluation.cpp
   stylize/prepared_motion.cpp
+  stylize/quality_report.cpp
   stylize/reconstruct.cpp
   stylize/stylizer.cpp
   stylize/stylizer_impl.cpp

@@ -1,8 +1,4 @@
 # The HTTP service over the engine. No libtorch headers here: only the engine's own.
-find_package(spdlog REQUIRED)
-# Debian builds cpp-httplib as a shared library (with its header's compile flags in pkg-config).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(motionstyle_server
   batcher.cpp

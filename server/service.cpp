@@ -4,11 +4,8 @@
 
 #include <random>
 
-#include "core/metrics/contact_metrics.h"
-#include "core/metrics/foot_skating.h"
-#include "core/metrics/trajectory_error.h"
-#include "core/motion/analysis.h"
 #include "core/motion/bvh.h"
+#include "core/stylize/quality_report.h"
 #include "server/json_fields.h"
 #include "server/motion_codec.h"
 
@@ -217,12 +214,14 @@ void Service::interpolate(const httplib::Request& http, httplib::Response& respo
 void Service::edit_contacts(const httplib::Request& http, httplib::Response& response) {
   const Clock::time_point deadline = deadline_of(http);
   const json body = parse_body(http.body);
-  require_fields(body, "", {"motion", "contacts", "footsteps", "lambda", "sigma", "iterations"});
+  require_fields(body, "", {"motion", "contacts", "footsteps", "swap_legs", "lambda", "sigma", "iterations"});
   ContactEditRequest request;
   request.motion = read_motion(required(body, "motion"), "motion");
-  if (body.contains("contacts") == body.contains("footsteps")) {
-    throw bad_field("contacts", "give exactly one of 'contacts' and 'footsteps'");
+  if (body.contains("contacts") + body.contains("footsteps") + body.contains("swap_legs") != 1) {
+    throw bad_field("contacts", "give exactly one of 'contacts', 'footsteps' and 'swap_legs'");
   }
+  const bool swap_legs = body.contains("swap_legs");
+  if (swap_legs && body.at("swap_legs") != true) throw bad_field("swap_legs", "'swap_legs' can only be true");
   if (body.contains("contacts")) {
     const json& c = body.at("contacts");
     if (!c.is_array()) throw bad_field("contacts", "'contacts' must be a list of [left, right] pairs of 0 or 1");
@@ -235,7 +234,7 @@ void Service::edit_contacts(const httplib::Request& http, httplib::Response& res
       labels.push_back({static_cast<uint8_t>(pair[0].get<int>()), static_cast<uint8_t>(pair[1].get<int>())});
     }
     request.contacts = labels;
-  } else {
+  } else if (!swap_legs) {
     const json& steps = body.at("footsteps");
     if (!steps.is_array() || steps.empty()) throw bad_field("footsteps", "'footsteps' must be a non-empty list");
     for (size_t i = 0; i < steps.size(); ++i) {
@@ -253,7 +252,16 @@ void Service::edit_contacts(const httplib::Request& http, httplib::Response& res
   request.sigma = number_field(body, "", "sigma", request.sigma, 0, 1e4);
   request.iterations = integer_field(body, "", "iterations", request.iterations, 0, 2000);
   Result<ContactEditResult> result = Status::Error("not run");
-  await(batcher_.submit([&] { result = stylizer_->edit_contacts(request); }, deadline), deadline);
+  await(batcher_.submit([&] {
+          if (swap_legs) {
+            // Each foot takes the other's contacts, as the engine detects them on the motion.
+            auto own = stylizer_->contacts(request.motion);
+            if (!own.ok()) return void(result = own.status());
+            request.contacts = own.value();
+            for (auto& c : *request.contacts) std::swap(c[0], c[1]);
+          }
+          result = stylizer_->edit_contacts(request);
+        }, deadline), deadline);
   if (!result.ok()) {
     const std::string& m = result.message();
     if (m.rfind("footsteps", 0) == 0 || m.rfind("contacts", 0) == 0) throw bad_field(m.substr(0, m.find(':')), m);
@@ -285,40 +293,10 @@ void Service::measure(const httplib::Request& http, httplib::Response& response)
       throw ApiError(422, "unknown_style", "unknown style '" + style + "'", "style");
     }
   }
-  json out;
-  std::string failure;
-  await(batcher_.submit([&] {
-          auto a = analyse_clip(motion.clip, motion.names);
-          if (!a.ok()) return void(failure = "motion: " + a.message());
-          // Against the reference's contacts when there is one, else against f_delta(h) (the paper's *).
-          auto own = stylizer_->contacts(motion);
-          auto truth = reference ? stylizer_->contacts(*reference) : stylizer_->hip_contacts(motion);
-          if (!own.ok() || !truth.ok()) return void(failure = (own.ok() ? truth : own).message());
-          if (truth.value().size() != own.value().size()) {
-            return void(failure = "reference: it must have as many frames as the motion");
-          }
-          const ContactChangeCounts counts = count_contact_changes(own.value(), truth.value());
-          out["contact_precision"] = counts.precision();
-          out["contact_recall"] = counts.recall();
-          out["contacts_against"] = reference ? "reference" : "hip_velocity";
-          out["foot_skating"] = foot_skating(foot_tracks_above_floor(foot_joints_from_poses(a.value().poses, a.value().body)));
-          if (reference) {
-            auto r = analyse_clip(reference->clip, reference->names);
-            if (!r.ok()) return void(failure = "reference: " + r.message());
-            const TrajectoryError e = trajectory_error(a.value().root, r.value().root);
-            out["trajectory_xz_cm"] = e.xz_cm;
-            out["trajectory_angle"] = e.angle_rad;
-          }
-          auto scores = stylizer_->classify_style(motion);
-          if (!scores.ok()) return void(failure = "motion: " + scores.message());
-          json s = {{"predicted", scores.value().predicted}, {"scores", json::object()}};
-          for (const auto& [label, p] : scores.value().scores) s["scores"][label] = p;
-          if (!style.empty()) s["matches"] = scores.value().predicted == style;
-          out["style"] = s;
-          out["frames"] = motion.clip.frames;
-        }, deadline), deadline);
-  if (!failure.empty()) throw engine_error(failure);
-  send_json(response, 200, out);
+  Result<json> report = Status::Error("not run");
+  await(batcher_.submit([&] { report = quality_report(*stylizer_, motion, reference, style); }, deadline), deadline);
+  if (!report.ok()) throw engine_error(report.message());
+  send_json(response, 200, report.value());
 }
 
 void Service::styles(httplib::Response& response) const {

@@ -1,0 +1,58 @@
+#include "client/request_bodies.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace motionstyle {
+
+using nlohmann::json;
+
+Result<std::string> read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::Error(path + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Result<json> read_joint_map_json(const std::string& path) {
+  if (path.empty()) return json(nullptr);
+  auto text = read_text_file(path);
+  if (!text.ok()) return text.status();
+  json map = json::parse(text.value(), nullptr, false);
+  if (!map.is_object()) return Status::Error(path + ": a joint map is one JSON object of joint names");
+  return map;
+}
+
+Result<json> motion_body(const std::string& path, const json& joint_map) {
+  auto text = read_text_file(path);
+  if (!text.ok()) return text.status();
+  json motion = {{"bvh", std::move(text).value()}};
+  if (joint_map.is_object()) motion["joint_map"] = joint_map;
+  return motion;
+}
+
+Result<json> transfer_body(const TransferSpec& spec, const json& joint_map) {
+  json body;
+  auto content = motion_body(spec.content, joint_map);
+  if (!content.ok()) return content.status();
+  body["content"] = std::move(content).value();
+  if (!spec.style_path.empty()) {
+    auto style = motion_body(spec.style_path, joint_map);
+    if (!style.ok()) return style.status();
+    body["style"] = std::move(style).value();
+  } else {
+    body["style"] = {{"name", spec.style_name}};
+  }
+  for (const auto& [key, path] : {std::pair{"trajectory", &spec.trajectory}, std::pair{"hip_from", &spec.hip_from}}) {
+    if (path->empty()) continue;
+    auto motion = motion_body(*path, joint_map);
+    if (!motion.ok()) return motion.status();
+    body[key] = std::move(motion).value();
+  }
+  body["factors"] = {{"style", spec.style_weight}, {"contact", spec.contact_weight}, {"trajectory", spec.trajectory_weight}};
+  body["speed_scale"] = spec.speed_scale;
+  return body;
+}
+
+}  // namespace motionstyle

@@ -1,0 +1,38 @@
+// What a user asked for, read from a command line or a manifest row, and the JSON request
+// body (DESIGN.md section 9) that asks a server for it. Clip paths stay paths until a body is
+// built, so that the in-process engine and a server are driven by the same description.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "core/motion/status.h"
+
+namespace motionstyle {
+
+struct TransferSpec {
+  std::string content;     // BVH path.
+  std::string style_path;  // BVH path, or empty when `style_name` names a bundled style.
+  std::string style_name;
+  std::string trajectory;  // Optional BVH paths; empty when not given.
+  std::string hip_from;
+  double style_weight = 1.0;  // The factors, each from the content's (0) to the target's (1).
+  double contact_weight = 0.0;
+  double trajectory_weight = 0.0;
+  double speed_scale = 1.0;
+};
+
+// A BVH file as a Motion object, with the rig's joint map (an object, or null for none).
+Result<nlohmann::json> motion_body(const std::string& path, const nlohmann::json& joint_map);
+
+Result<nlohmann::json> transfer_body(const TransferSpec& spec, const nlohmann::json& joint_map);
+
+// The text of a file, or why it cannot be read.
+Result<std::string> read_text_file(const std::string& path);
+
+// A joint-map file's JSON object (model joint name -> the rig's), or null when `path` is empty.
+Result<nlohmann::json> read_joint_map_json(const std::string& path);
+
+}  // namespace motionstyle

@@ -1,0 +1,47 @@
+#include "core/stylize/quality_report.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/metrics/contact_metrics.h"
+#include "core/metrics/foot_skating.h"
+#include "core/metrics/trajectory_error.h"
+#include "core/motion/analysis.h"
+
+namespace motionstyle {
+
+Result<nlohmann::json> quality_report(const Stylizer& stylizer, const MotionInput& motion,
+                                      const std::optional<MotionInput>& reference, const std::string& expected_style) {
+  auto a = analyse_clip(motion.clip, motion.names);
+  if (!a.ok()) return Status::Error("motion: " + a.message());
+  // Against the reference's contacts when there is one, else against f_delta(h) (the paper's *).
+  auto own = stylizer.contacts(motion);
+  auto truth = reference ? stylizer.contacts(*reference) : stylizer.hip_contacts(motion);
+  if (!own.ok()) return Status::Error("motion: " + own.message());
+  if (!truth.ok()) return Status::Error((reference ? "reference: " : "motion: ") + truth.message());
+  if (truth.value().size() != own.value().size()) {
+    return Status::Error("reference: it must have as many frames as the motion");
+  }
+  nlohmann::json out;
+  const ContactChangeCounts counts = count_contact_changes(own.value(), truth.value());
+  out["contact_precision"] = counts.precision();
+  out["contact_recall"] = counts.recall();
+  out["contacts_against"] = reference ? "reference" : "hip_velocity";
+  out["foot_skating"] = foot_skating(foot_tracks_above_floor(foot_joints_from_poses(a.value().poses, a.value().body)));
+  if (reference) {
+    auto r = analyse_clip(reference->clip, reference->names);
+    if (!r.ok()) return Status::Error("reference: " + r.message());
+    const TrajectoryError e = trajectory_error(a.value().root, r.value().root);
+    out["trajectory_xz_cm"] = e.xz_cm;
+    out["trajectory_angle"] = e.angle_rad;
+  }
+  auto scores = stylizer.classify_style(motion);
+  if (!scores.ok()) return Status::Error("motion: " + scores.message());
+  nlohmann::json style = {{"predicted", scores.value().predicted}, {"scores", nlohmann::json::object()}};
+  for (const auto& [label, p] : scores.value().scores) style["scores"][label] = p;
+  if (!expected_style.empty()) style["matches"] = scores.value().predicted == expected_style;
+  out["style"] = style;
+  out["frames"] = motion.clip.frames;
+  return out;
+}
+
+}  // namespace motionstyle
