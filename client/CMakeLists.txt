@@ -12,6 +12,8 @@ motionstyle_warnings(motionstyle_client_lib)
 
 # Talking to servers: single calls, batch jobs and load tests. No libtorch here.
 add_library(motionstyle_client_remote
+  batch_manifest.cpp
+  batch_runner.cpp
   server_pool.cpp
 )
 target_link_libraries(motionstyle_client_remote PUBLIC motionstyle_client_lib PkgConfig::HTTPLIB Threads::Threads)

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "client/batch_runner.h"
 #include "client/clip_commands.h"
 #include "client/inspect.h"
 
@@ -16,6 +17,7 @@ const char* kUsage =
     "  edit-contacts --motion A.bvh --swap-legs -o OUT.bvh          change the foot contacts\n"
     "  project --motion A.bvh -o OUT.bvh                            clean up through the manifold\n"
     "  metrics --motion A.bvh [--reference B.bvh]                   a clip's quality, as JSON\n"
+    "  batch MANIFEST --out-dir DIR [--server URL,URL] [--concurrency N] [--range A-B]   render-farm jobs\n"
     "other commands:\n"
     "  inspect CLIP.bvh [--json] [--plot OUT.svg]   summarise a clip and plot its hip-contact relation\n"
     "Run 'motionstyle COMMAND --help' for a command's options.\n";
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
   if (command == "edit-contacts") return motionstyle::run_edit_contacts(args);
   if (command == "project") return motionstyle::run_project(args);
   if (command == "metrics") return motionstyle::run_metrics(args);
+  if (command == "batch") return motionstyle::run_batch(args);
   if (command == "-h" || command == "--help" || command == "help") {
     std::cout << kUsage;
     return 0;

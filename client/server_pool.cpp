@@ -30,6 +30,8 @@ Result<std::vector<std::string>> parse_server_list(const std::string& list) {
     const size_t comma = std::min(list.find(',', start), list.size());
     std::string url = list.substr(start, comma - start);
     start = comma + 1;
+    url.erase(0, url.find_first_not_of(" \t"));
+    url.erase(url.find_last_not_of(" \t") + 1);
     if (url.empty()) continue;
     if (url.find("://") == std::string::npos) url = "http://" + url;
     if (url.rfind("http://", 0) != 0 && url.rfind("https://", 0) != 0) {

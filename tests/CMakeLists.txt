@@ -66,3 +66,20 @@ target_compile_definitions(motionstyle_server_tests PRIVATE MOTIONSTYLE_SOURCE_D
 add_dependencies(motionstyle_server_tests motionstyle-server)
 motionstyle_warnings(motionstyle_server_tests)
 gtest_discover_tests(motionstyle_server_tests DISCOVERY_TIMEOUT 120)
+
+# The client against fake servers of known behaviour and against the real server; the commands
+# run as child processes, as a user or a farm runs them.
+add_executable(motionstyle_client_tests
+  client/batch_manifest_test.cpp
+  client/batch_test.cpp
+  client/remote_commands_test.cpp
+  client/server_pool_test.cpp
+)
+target_link_libraries(motionstyle_client_tests PRIVATE motionstyle_client_remote GTest::gtest GTest::gtest_main)
+target_include_directories(motionstyle_client_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(motionstyle_client_tests PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           MOTIONSTYLE_SERVER_BINARY="$<TARGET_FILE:motionstyle-server>"
+                           MOTIONSTYLE_CLIENT_BINARY="$<TARGET_FILE:motionstyle>")
+add_dependencies(motionstyle_client_tests motionstyle-server motionstyle)
+motionstyle_warnings(motionstyle_client_tests)
+gtest_discover_tests(motionstyle_client_tests DISCOVERY_TIMEOUT 60)
