@@ -14,6 +14,9 @@ motionstyle_warnings(motionstyle_client_lib)
 add_library(motionstyle_client_remote
   batch_manifest.cpp
   batch_runner.cpp
+  load_command.cpp
+  load_generator.cpp
+  prometheus_scrape.cpp
   server_pool.cpp
 )
 target_link_libraries(motionstyle_client_remote PUBLIC motionstyle_client_lib PkgConfig::HTTPLIB Threads::Threads)

@@ -6,6 +6,7 @@
 #include "client/batch_runner.h"
 #include "client/clip_commands.h"
 #include "client/inspect.h"
+#include "client/load_generator.h"
 
 namespace {
 
@@ -18,6 +19,7 @@ const char* kUsage =
     "  project --motion A.bvh -o OUT.bvh                            clean up through the manifold\n"
     "  metrics --motion A.bvh [--reference B.bvh]                   a clip's quality, as JSON\n"
     "  batch MANIFEST --out-dir DIR [--server URL,URL] [--concurrency N] [--range A-B]   render-farm jobs\n"
+    "  load --server URL (--concurrency 1,4,16 | --rate R --duration S) [--csv FILE]       load tests\n"
     "other commands:\n"
     "  inspect CLIP.bvh [--json] [--plot OUT.svg]   summarise a clip and plot its hip-contact relation\n"
     "Run 'motionstyle COMMAND --help' for a command's options.\n";
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
   if (command == "project") return motionstyle::run_project(args);
   if (command == "metrics") return motionstyle::run_metrics(args);
   if (command == "batch") return motionstyle::run_batch(args);
+  if (command == "load") return motionstyle::run_load(args);
   if (command == "-h" || command == "--help" || command == "help") {
     std::cout << kUsage;
     return 0;

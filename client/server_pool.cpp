@@ -81,6 +81,7 @@ ServerReply ServerPool::post(const std::string& path, const std::string& body, c
     client.set_connection_timeout(10, 0);
     client.set_read_timeout(seconds, static_cast<time_t>((timeout_seconds_ - seconds) * 1e6));
     client.set_write_timeout(seconds, 0);
+    client.set_tcp_nodelay(true);
     auto result = client.Post(path, headers, body, "application/json");
     if (result) {
       reply.status = result->status;

@@ -72,6 +72,7 @@ gtest_discover_tests(motionstyle_server_tests DISCOVERY_TIMEOUT 120)
 add_executable(motionstyle_client_tests
   client/batch_manifest_test.cpp
   client/batch_test.cpp
+  client/load_test.cpp
   client/remote_commands_test.cpp
   client/server_pool_test.cpp
 )

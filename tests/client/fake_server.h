@@ -20,6 +20,7 @@ class FakeServer {
   // `post` answers every POST; GET /metrics answers `metrics_text()` when it is set.
   explicit FakeServer(Handler post, std::function<std::string()> metrics_text = nullptr) {
     server_.new_task_queue = [] { return new httplib::ThreadPool(64); };
+    server_.set_tcp_nodelay(true);  // Like the real server: no delayed-ACK stalls on kept-alive connections.
     server_.Post(R"(/.*)", std::move(post));
     if (metrics_text) {
       server_.Get("/metrics", [metrics_text](const httplib::Request&, httplib::Response& res) {
