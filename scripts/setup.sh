@@ -26,5 +26,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 build_type=${MOTIONSTYLE_BUILD_TYPE:-Release}
-cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+# MOTIONSTYLE_CMAKE_ARGS: extra configure options (the container image builds without tests).
+# shellcheck disable=SC2086
+cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" ${MOTIONSTYLE_CMAKE_ARGS:-} >/dev/null
 cmake --build build -j"${MOTIONSTYLE_JOBS:-2}"

@@ -1,0 +1,66 @@
+# motionstyle-server replicas. Each pod is sized for two cores: two inference workers with one
+# intra-op thread each (DESIGN.md section 3), about 260 MB resident with the bundled model.
+apiVersion: apps/v1
+kind: Deployment
+metadata:
+  name: motionstyle
+  labels: {app: motionstyle}
+spec:
+  replicas: 2
+  selector:
+    matchLabels: {app: motionstyle}
+  strategy:
+    type: RollingUpdate
+    rollingUpdate: {maxUnavailable: 0, maxSurge: 1}
+  template:
+    metadata:
+      labels: {app: motionstyle}
+    spec:
+      # Longer than the preStop delay plus the longest request (MOTIONSTYLE_REQUEST_TIMEOUT_MS).
+      terminationGracePeriodSeconds: 90
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+      containers:
+        - name: motionstyle
+          image: motionstyle:0.1
+          ports:
+            - {name: http, containerPort: 8080}
+          env:
+            - {name: MOTIONSTYLE_WORKERS, value: "2"}
+            - {name: MOTIONSTYLE_THREADS, value: "1"}
+            - {name: MOTIONSTYLE_MAX_BATCH, value: "16"}
+            - {name: MOTIONSTYLE_MAX_QUEUE, value: "64"}
+            - {name: MOTIONSTYLE_REQUEST_TIMEOUT_MS, value: "60000"}
+            # Optional: kubectl create secret generic motionstyle-api-keys --from-literal=keys=KEY1,KEY2
+            - name: MOTIONSTYLE_API_KEYS
+              valueFrom:
+                secretKeyRef: {name: motionstyle-api-keys, key: keys, optional: true}
+          resources:
+            requests: {cpu: "2", memory: 512Mi}
+            limits: {cpu: "2", memory: 1Gi}
+          # Loading and warming the model takes a few seconds; no liveness verdict before that.
+          startupProbe:
+            httpGet: {path: /healthz, port: http}
+            periodSeconds: 2
+            failureThreshold: 30
+          livenessProbe:
+            httpGet: {path: /healthz, port: http}
+            periodSeconds: 10
+            timeoutSeconds: 3
+            failureThreshold: 3
+          # 503 until the models are warm, and again while draining: no traffic then.
+          readinessProbe:
+            httpGet: {path: /readyz, port: http}
+            periodSeconds: 5
+            timeoutSeconds: 3
+            failureThreshold: 1
+          lifecycle:
+            # Let the Service take the pod out of its endpoints before SIGTERM starts the drain.
+            preStop:
+              exec:
+                command: ["sleep", "10"]
+          securityContext:
+            allowPrivilegeEscalation: false
+            readOnlyRootFilesystem: true
+            capabilities: {drop: [ALL]}
