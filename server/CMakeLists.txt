@@ -3,6 +3,7 @@
 add_library(motionstyle_server
   batcher.cpp
   config.cpp
+  connection_probe.cpp
   json_fields.cpp
   motion_codec.cpp
   prometheus.cpp

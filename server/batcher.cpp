@@ -54,11 +54,12 @@ bool Batcher::enqueue(Job job) {
 
 template <typename JobType>
 std::optional<std::future<JobOutcome<typename JobType::Result>>> Batcher::queue_job(
-    decltype(JobType::request) request, int windows, Clock::time_point deadline) {
+    decltype(JobType::request) request, int windows, Clock::time_point deadline, ClientGone gone) {
   auto job = std::make_unique<JobType>();
   job->request = std::move(request);
   job->windows = windows;
   job->deadline = deadline;
+  job->gone = std::move(gone);
   job->queued = Clock::now();
   auto future = job->promise.get_future();
   if (!enqueue(std::move(job))) return std::nullopt;
@@ -66,19 +67,20 @@ std::optional<std::future<JobOutcome<typename JobType::Result>>> Batcher::queue_
 }
 
 std::optional<std::future<JobOutcome<StylizedMotion>>> Batcher::submit(TransferRequest request,
-                                                                     Clock::time_point deadline) {
+                                                                     Clock::time_point deadline, ClientGone gone) {
   const int windows = stylizer_->windows_for(model_frames(request.content.clip));
-  return queue_job<TransferJob>(std::move(request), windows, deadline);
+  return queue_job<TransferJob>(std::move(request), windows, deadline, std::move(gone));
 }
 
 std::optional<std::future<JobOutcome<StylizedMotion>>> Batcher::submit(ProjectRequest request,
-                                                                     Clock::time_point deadline) {
+                                                                     Clock::time_point deadline, ClientGone gone) {
   const int windows = stylizer_->windows_for(model_frames(request.motion.clip));
-  return queue_job<ProjectJob>(std::move(request), windows, deadline);
+  return queue_job<ProjectJob>(std::move(request), windows, deadline, std::move(gone));
 }
 
-std::optional<std::future<JobOutcome<bool>>> Batcher::submit(std::function<void()> task, Clock::time_point deadline) {
-  return queue_job<TaskJob>(std::move(task), 0, deadline);
+std::optional<std::future<JobOutcome<bool>>> Batcher::submit(std::function<void()> task, Clock::time_point deadline,
+                                                            ClientGone gone) {
+  return queue_job<TaskJob>(std::move(task), 0, deadline, std::move(gone));
 }
 
 std::vector<Batcher::Job> Batcher::take_batch(std::unique_lock<std::mutex>& lock) {
@@ -142,11 +144,11 @@ void run_jobs(std::vector<JobPtr*>& jobs, Engine engine, const BatchObserver& ob
   std::vector<Request> requests;
   std::vector<JobPtr*> live;
   for (JobPtr* j : jobs) {
-    if (start > (*j)->deadline) {
-      JobOutcome<StylizedMotion> expired;
-      expired.fate = JobFate::kExpired;
-      expired.queue_seconds = std::chrono::duration<double>(start - (*j)->queued).count();
-      (*j)->promise.set_value(std::move(expired));
+    if (const JobFate fate = (*j)->fate_at(start); fate != JobFate::kDone) {
+      JobOutcome<StylizedMotion> dropped;
+      dropped.fate = fate;
+      dropped.queue_seconds = std::chrono::duration<double>(start - (*j)->queued).count();
+      (*j)->promise.set_value(std::move(dropped));
     } else {
       requests.push_back(std::move((*j)->request));
       live.push_back(j);
@@ -180,9 +182,8 @@ void Batcher::run_batch(std::vector<Job>& batch) {
     const Clock::time_point start = Clock::now();
     JobOutcome<bool> outcome;
     outcome.queue_seconds = seconds_between(job->queued, start);
-    if (start > job->deadline) {
-      outcome.fate = JobFate::kExpired;
-    } else {
+    outcome.fate = job->fate_at(start);
+    if (outcome.fate == JobFate::kDone) {
       try {
         job->request();
         outcome.result = true;

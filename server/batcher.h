@@ -29,7 +29,10 @@ struct BatcherOptions {
 using Clock = std::chrono::steady_clock;
 
 // What happened to a job, for the HTTP layer to turn into a status code.
-enum class JobFate { kDone, kExpired };
+enum class JobFate { kDone, kExpired, kAbandoned };
+
+// True once nobody waits for the job's result any more (its client closed the connection).
+using ClientGone = std::function<bool()>;
 
 template <typename T>
 struct JobOutcome {
@@ -46,12 +49,16 @@ class Batcher {
   Batcher(std::shared_ptr<const Stylizer> stylizer, const BatcherOptions& options, BatchObserver observer = {});
   ~Batcher();  // Finishes what is queued, then joins the workers.
 
-  // Each returns no future when the queue is full or the batcher is stopping: answer 503.
-  std::optional<std::future<JobOutcome<StylizedMotion>>> submit(TransferRequest request, Clock::time_point deadline);
-  std::optional<std::future<JobOutcome<StylizedMotion>>> submit(ProjectRequest request, Clock::time_point deadline);
+  // Each returns no future when the queue is full or the batcher is stopping: answer 503. A job
+  // whose deadline has passed, or whose client is gone, when a worker takes it is not computed.
+  std::optional<std::future<JobOutcome<StylizedMotion>>> submit(TransferRequest request, Clock::time_point deadline,
+                                                                ClientGone gone = {});
+  std::optional<std::future<JobOutcome<StylizedMotion>>> submit(ProjectRequest request, Clock::time_point deadline,
+                                                                ClientGone gone = {});
   // Work that is not batched with others (interpolation sweeps, contact editing, metrics) but
   // still runs on the workers, so that the HTTP threads never compute.
-  std::optional<std::future<JobOutcome<bool>>> submit(std::function<void()> task, Clock::time_point deadline);
+  std::optional<std::future<JobOutcome<bool>>> submit(std::function<void()> task, Clock::time_point deadline,
+                                                      ClientGone gone = {});
 
   // Stops taking jobs; the queued ones still run. Returns when the workers are done.
   void stop();
@@ -64,7 +71,13 @@ class Batcher {
     using Result = T;
     Request request;
     Clock::time_point deadline, queued;
+    ClientGone gone;
     int windows;
+    // Why it will not run (expired, abandoned), or kDone when it should.
+    JobFate fate_at(Clock::time_point now) const {
+      if (now > deadline) return JobFate::kExpired;
+      return gone && gone() ? JobFate::kAbandoned : JobFate::kDone;
+    }
     std::promise<JobOutcome<T>> promise;
   };
   using TransferJob = Pending<TransferRequest, StylizedMotion>;
@@ -75,7 +88,8 @@ class Batcher {
   bool enqueue(Job job);
   template <typename JobType>
   std::optional<std::future<JobOutcome<typename JobType::Result>>> queue_job(decltype(JobType::request) request,
-                                                                           int windows, Clock::time_point deadline);
+                                                                           int windows, Clock::time_point deadline,
+                                                                           ClientGone gone);
   void work();
   // Takes the next job and, if it batches, more of its kind up to max_batch windows.
   std::vector<Job> take_batch(std::unique_lock<std::mutex>& lock);

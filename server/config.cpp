@@ -13,10 +13,12 @@ const char* kServerUsage =
     "usage: motionstyle-server [--host 127.0.0.1] [--port 8080] [--models models/default] [--workers N]\n"
     "                          [--threads N] [--max-batch N] [--max-delay-ms MS] [--max-queue N]\n"
     "                          [--max-body-mb N] [--request-timeout-ms MS] [--api-key-file FILE]\n"
+    "                          [--http-threads N]\n"
     "  Every flag can also be set as an environment variable: --max-batch is MOTIONSTYLE_MAX_BATCH.\n"
     "  MOTIONSTYLE_API_KEYS may hold comma-separated keys; --api-key-file one key per line.\n"
     "  Defaults: workers = cores, threads = 1 per worker, max-batch 16 windows, max-delay-ms 5,\n"
-    "  max-queue 64 requests, max-body-mb 64, request-timeout-ms 60000.\n";
+    "  max-queue 64 requests, max-body-mb 64, request-timeout-ms 60000, http-threads 128 (one per\n"
+    "  open connection: kept-alive client connections hold one each while idle, up to 2 s).\n";
 
 namespace {
 
@@ -56,7 +58,7 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
   std::map<std::string, std::string> values;
   const std::vector<std::string> flags = {"--host", "--port", "--models", "--workers", "--threads", "--max-batch",
                                           "--max-delay-ms", "--max-queue", "--max-body-mb", "--request-timeout-ms",
-                                          "--api-key-file"};
+                                          "--api-key-file", "--http-threads"};
   for (const std::string& flag : flags) {
     if (const char* v = std::getenv(environment_name(flag).c_str())) values[flag] = v;
   }
@@ -75,7 +77,8 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
       {"--max-batch", {&c.batcher.max_batch, 1, 256}},
       {"--max-delay-ms", {&c.batcher.max_delay_ms, 0, 1000}},
       {"--max-queue", {&c.batcher.max_queue, 1, 100000}},
-      {"--request-timeout-ms", {&c.service.request_timeout_ms, 1, 3600000}}};
+      {"--request-timeout-ms", {&c.service.request_timeout_ms, 1, 3600000}},
+      {"--http-threads", {&c.http_threads, 2, 4096}}};
   for (const auto& [flag, target] : integers) {
     if (!values.count(flag)) continue;
     auto v = to_int(flag, values[flag], std::get<1>(target), std::get<2>(target));

@@ -6,6 +6,7 @@
 
 #include "core/motion/bvh.h"
 #include "core/stylize/quality_report.h"
+#include "server/connection_probe.h"
 #include "server/json_fields.h"
 #include "server/motion_codec.h"
 
@@ -77,6 +78,10 @@ ApiError engine_error(const std::string& message) {
   }
   if (message.rfind("unknown style name", 0) == 0) return ApiError(422, "unknown_style", message, "style.name");
   return ApiError(422, "unusable_motion", message, field);
+}
+
+ClientGone client_gone(const httplib::Request& request) {
+  return client_gone_probe(request.local_port, request.remote_addr, request.remote_port);
 }
 
 }  // namespace
@@ -151,6 +156,10 @@ JobOutcome<T> Service::await(std::optional<std::future<JobOutcome<T>>> future, C
   }
   JobOutcome<T> outcome = future->get();
   if (outcome.fate == JobFate::kExpired) throw ApiError(504, "deadline_exceeded", "the request's deadline passed in the queue");
+  // Nobody reads this answer; the status (nginx's 499) is for the log and the metrics.
+  if (outcome.fate == JobFate::kAbandoned) {
+    throw ApiError(499, "client_closed_request", "the client closed the connection before its request ran");
+  }
   metrics_.record_queue(outcome.queue_seconds);
   if (!outcome.result.ok()) throw engine_error(outcome.result.message());
   return outcome;
@@ -167,7 +176,7 @@ void Service::transfer(const httplib::Request& http, httplib::Response& response
   if (body.contains("hip_from")) request.hip_from = read_motion(body.at("hip_from"), "hip_from");
   request.factors = read_factors(body, "factors", {});
   request.speed_scale = number_field(body, "", "speed_scale", 1.0, 0.05, 4.0);
-  const auto outcome = await(batcher_.submit(std::move(request), deadline), deadline);
+  const auto outcome = await(batcher_.submit(std::move(request), deadline, client_gone(http)), deadline);
   send_json(response, 200, stylized_json(outcome.result.value()));
 }
 
@@ -179,7 +188,7 @@ void Service::project(const httplib::Request& http, httplib::Response& response)
   request.motion = read_motion(required(body, "motion"), "motion");
   if (body.contains("hip_from")) request.hip_from = read_motion(body.at("hip_from"), "hip_from");
   request.speed_scale = number_field(body, "", "speed_scale", 1.0, 0.05, 4.0);
-  const auto outcome = await(batcher_.submit(std::move(request), deadline), deadline);
+  const auto outcome = await(batcher_.submit(std::move(request), deadline, client_gone(http)), deadline);
   send_json(response, 200, stylized_json(outcome.result.value()));
 }
 
@@ -199,7 +208,7 @@ void Service::interpolate(const httplib::Request& http, httplib::Response& respo
   }
   request.speed_scale = number_field(body, "", "speed_scale", 1.0, 0.05, 4.0);
   Result<std::vector<StylizedMotion>> result = Status::Error("not run");
-  await(batcher_.submit([&] { result = stylizer_->interpolate(request); }, deadline), deadline);
+  await(batcher_.submit([&] { result = stylizer_->interpolate(request); }, deadline, client_gone(http)), deadline);
   if (!result.ok()) throw engine_error(result.message());
   json results = json::array();
   for (size_t i = 0; i < result.value().size(); ++i) {
@@ -261,7 +270,7 @@ void Service::edit_contacts(const httplib::Request& http, httplib::Response& res
             for (auto& c : *request.contacts) std::swap(c[0], c[1]);
           }
           result = stylizer_->edit_contacts(request);
-        }, deadline), deadline);
+        }, deadline, client_gone(http)), deadline);
   if (!result.ok()) {
     const std::string& m = result.message();
     if (m.rfind("footsteps", 0) == 0 || m.rfind("contacts", 0) == 0) throw bad_field(m.substr(0, m.find(':')), m);
@@ -294,7 +303,7 @@ void Service::measure(const httplib::Request& http, httplib::Response& response)
     }
   }
   Result<json> report = Status::Error("not run");
-  await(batcher_.submit([&] { report = quality_report(*stylizer_, motion, reference, style); }, deadline), deadline);
+  await(batcher_.submit([&] { report = quality_report(*stylizer_, motion, reference, style); }, deadline, client_gone(http)), deadline);
   if (!report.ok()) throw engine_error(report.message());
   send_json(response, 200, report.value());
 }

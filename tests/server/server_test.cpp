@@ -1,4 +1,7 @@
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 
 #include <nlohmann/json.hpp>
 
@@ -212,6 +215,52 @@ TEST(ServerLimits, AFullQueueGets503AndAnExpiredDeadline504) {
   ASSERT_TRUE(expired);
   EXPECT_EQ(expired->status, 504);
   EXPECT_EQ(server.stop(), 0);
+}
+
+// Sends a whole request on a raw socket, then closes it without reading the answer.
+void send_and_hang_up(int port, const std::string& path, const std::string& body) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  const std::string request = "POST " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                              "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+  ASSERT_EQ(write(fd, request.data(), request.size()), static_cast<ssize_t>(request.size()));
+  close(fd);
+}
+
+double sample_value(const std::string& metrics, const std::string& name) {
+  const size_t at = metrics.find("\n" + name + " ");
+  return at == std::string::npos ? -1 : std::stod(metrics.substr(at + name.size() + 2));
+}
+
+TEST(ServerLimits, ARequestWhoseClientHungUpIsDroppedBeforeCompute) {
+  ServerProcess server({"--workers", "1", "--max-batch", "1"});
+  // Keep the only worker busy, so that the next request waits in the queue.
+  const json edit = {{"motion", {{"bvh", walk_bvh()}}}, {"swap_legs", true}, {"iterations", 600}};
+  auto busy = std::async(std::launch::async, [&] {
+    auto r = server.client()->Post("/edit-contacts", edit.dump(), "application/json");
+    return r ? r->status : -1;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const std::string batches_before = server.client()->Get("/metrics")->body;
+  const json transfer = {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}};
+  send_and_hang_up(server.port(), "/transfer", transfer.dump());
+  EXPECT_EQ(busy.get(), 200);
+  std::string metrics;
+  for (int i = 0; i < 100 && metrics.find("code=\"499\"") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    metrics = server.client()->Get("/metrics")->body;
+  }
+  EXPECT_NE(metrics.find("motionstyle_requests_total{endpoint=\"transfer\",code=\"499\"} 1"), std::string::npos) << metrics;
+  // No forward pass ran for it: the batch count is what it was before it came.
+  EXPECT_EQ(sample_value(metrics, "motionstyle_batch_size_count"), sample_value(batches_before, "motionstyle_batch_size_count"));
+  // The server goes on serving.
+  auto after = server.client()->Post("/transfer", transfer.dump(), "application/json");
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->status, 200);
 }
 
 TEST(ServerLimits, SigtermFinishesWhatWasAcceptedAndExitsZero) {
