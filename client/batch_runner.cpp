@@ -179,12 +179,13 @@ const char* kBatchUsage =
     "  path or a style name), output (under DIR), and optionally style_weight, contact_weight,\n"
     "  trajectory_weight, speed_scale, trajectory. Rows count from 1; --range 11-20 runs those rows only.\n"
     "  Jobs whose output exists are skipped, so running the same command again finishes a killed run.\n"
-    "  A JSON summary goes to stdout (and to --summary FILE); the exit code is 1 if any job failed.\n";
+    "  A JSON summary goes to stdout (and to --summary FILE); the exit code is 1 if any job failed.\n"
+    "  motionstyle batch MANIFEST --count checks the manifest and prints its number of rows.\n";
 }  // namespace
 
 int run_batch(const std::vector<std::string>& args) {
   Arguments a(args, {"--out-dir", "--server", "--concurrency", "--range", "--api-key", "--retries", "--timeout",
-                     "--progress", "--summary"});
+                     "--progress", "--summary"}, {"--count"});
   if (a.has("--help")) return std::cout << kBatchUsage, 0;
   BatchOptions options;
   options.concurrency = static_cast<int>(a.number("--concurrency", options.concurrency));
@@ -195,6 +196,12 @@ int run_batch(const std::vector<std::string>& args) {
     return 2;
   };
   if (!a.error().empty()) return fail(a.error());
+  if (a.positional().size() == 1 && a.has("--count")) {
+    // For farm submitters: the rows to split into tasks, after checking the whole manifest.
+    auto jobs = read_batch_manifest(a.positional()[0]);
+    if (!jobs.ok()) return std::cerr << "motionstyle batch: " << jobs.message() << "\n", 2;
+    return std::cout << jobs.value().size() << "\n", 0;
+  }
   if (a.positional().size() != 1 || !a.has("--out-dir")) return fail("a MANIFEST and --out-dir are required");
   if (options.concurrency < 1 || options.concurrency > 1024) return fail("--concurrency must be 1 to 1024");
   options.out_dir = a.get("--out-dir");
