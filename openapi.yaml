@@ -4,7 +4,7 @@ info:
   version: 0.1.0
   description: |
     Motion style transfer with separate control of style, foot-contact timing and trajectory
-    (Tang et al., SIGGRAPH Asia 2024). Motions travel as BVH text inside JSON (proto/motion.schema.json).
+    (Tang et al., SIGGRAPH Asia 2024). Motions travel as BVH text inside JSON, or as the same data in JSON arrays; an answer uses the form of its request (proto/motion.schema.json).
     Every error body is proto/error.response.schema.json. Every response carries X-Request-Id
     (the request's, when it sent one). Send bodies as application/json.
     When the server has API keys, every route except /healthz, /readyz and GET /metrics needs

@@ -1,22 +1,134 @@
 #include "server/motion_codec.h"
 
+#include <cmath>
 #include <map>
 
 #include "core/motion/bvh.h"
 #include "server/json_fields.h"
 
 namespace motionstyle::server {
+namespace {
 
-MotionInput read_motion(const nlohmann::json& value, const std::string& field) {
-  require_fields(value, field, {"bvh", "joint_map"});
-  if (!value.contains("bvh") || !value.at("bvh").is_string()) {
-    throw bad_field(join(field, "bvh"), "'" + join(field, "bvh") + "' must be a string of BVH text");
+using nlohmann::json;
+
+Vec3 read_vec3(const json& value, const std::string& field) {
+  if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() || !value[2].is_number()) {
+    throw bad_field(field, "'" + field + "' must be three numbers");
   }
-  auto clip = parse_bvh(value.at("bvh").get_ref<const std::string&>());
-  if (!clip.ok()) throw unusable_motion(join(field, "bvh"), join(field, "bvh") + ": " + clip.message());
-  MotionInput motion{std::move(clip).value(), {}};
+  return {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
+}
+
+// The skeleton of the array form: joints listed parent before child, depth first (as in BVH),
+// each naming its parent (null for the root).
+RawSkeleton read_skeleton(const json& list, const std::string& field) {
+  const BvhLimits limits;
+  if (!list.is_array() || list.empty() || static_cast<int>(list.size()) > limits.max_joints) {
+    throw bad_field(field, "'" + field + "' must be a list of 1 to " + std::to_string(limits.max_joints) + " joints");
+  }
+  RawSkeleton raw;
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    require_fields(list[i], at, {"name", "parent", "offset", "channels", "end_site"});
+    RawJoint joint;
+    if (!list[i].contains("name") || !list[i]["name"].is_string()) throw bad_field(join(at, "name"), "'" + join(at, "name") + "' must be a string");
+    joint.name = list[i]["name"].get<std::string>();
+    const json parent = list[i].value("parent", json());
+    if (!parent.is_null()) {
+      if (!parent.is_string() || !index.count(parent.get<std::string>())) {
+        throw bad_field(join(at, "parent"), "'" + join(at, "parent") + "' must name a joint listed before it, or be null");
+      }
+      joint.parent = index[parent.get<std::string>()];
+    }
+    joint.offset = read_vec3(list[i].value("offset", json()), join(at, "offset"));
+    const json channels = list[i].value("channels", json::array());
+    if (!channels.is_array()) throw bad_field(join(at, "channels"), "'" + join(at, "channels") + "' must be a list of channel names");
+    for (const json& c : channels) {
+      const auto channel = c.is_string() ? channel_from_name(c.get<std::string>()) : std::nullopt;
+      if (!channel) throw bad_field(join(at, "channels"), "'" + join(at, "channels") + "': channels are Xposition ... Zrotation");
+      joint.channels.push_back(*channel);
+    }
+    if (list[i].contains("end_site")) joint.end_site = read_vec3(list[i]["end_site"], join(at, "end_site"));
+    index[joint.name] = static_cast<int>(i);
+    raw.joints.push_back(std::move(joint));
+  }
+  return raw;
+}
+
+Clip read_arrays(const json& value, const std::string& field) {
+  const BvhLimits limits;
+  Clip clip;
+  auto skeleton = Skeleton::Build(read_skeleton(value.value("skeleton", json()), join(field, "skeleton")));
+  if (!skeleton.ok()) throw unusable_motion(join(field, "skeleton"), join(field, "skeleton") + ": " + skeleton.message());
+  // Frame rows follow the listed order, so the skeleton must not have been reordered.
+  for (int j = 0; j < skeleton.value().joint_count(); ++j) {
+    if (skeleton.value().joint(j).name != value["skeleton"][j]["name"]) {
+      throw unusable_motion(join(field, "skeleton"), join(field, "skeleton") +
+                                                         ": list the joints depth first, each one's descendants right after it");
+    }
+  }
+  clip.skeleton = std::make_shared<const Skeleton>(std::move(skeleton).value());
+  clip.frame_time = number_field(value, field, "frame_time", 0, 1e-4, 10.0);
+  const json& frames = value.value("frames", json());
+  const std::string frames_field = join(field, "frames");
+  if (!frames.is_array() || frames.empty() || static_cast<int>(frames.size()) > limits.max_frames ||
+      static_cast<long>(frames.size()) * clip.stride() > limits.max_values) {
+    throw bad_field(frames_field, "'" + frames_field + "' must be a list of 1 to " + std::to_string(limits.max_frames) + " frames");
+  }
+  clip.frames = static_cast<int>(frames.size());
+  clip.values.reserve(frames.size() * static_cast<size_t>(clip.stride()));
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const std::string at = frames_field + "[" + std::to_string(f) + "]";
+    if (!frames[f].is_array() || static_cast<int>(frames[f].size()) != clip.stride()) {
+      throw unusable_motion(at, at + ": " + std::to_string(frames[f].is_array() ? frames[f].size() : 0) + " values, the skeleton has " +
+                                    std::to_string(clip.stride()) + " channels");
+    }
+    for (const json& v : frames[f]) {
+      if (!v.is_number() || !std::isfinite(v.get<double>())) throw unusable_motion(at, at + ": every value must be a finite number");
+      clip.values.push_back(v.get<double>());
+    }
+  }
+  return clip;
+}
+
+json write_arrays(const Clip& clip) {
+  json skeleton = json::array();
+  for (const Skeleton::Joint& j : clip.skeleton->joints()) {
+    json joint = {{"name", j.name},
+                  {"parent", j.parent < 0 ? json() : json(clip.skeleton->joint(j.parent).name)},
+                  {"offset", {j.offset.x, j.offset.y, j.offset.z}},
+                  {"channels", json::array()}};
+    for (Channel c : j.channels) joint["channels"].push_back(std::string(channel_name(c)));
+    if (j.end_site) joint["end_site"] = {j.end_site->x, j.end_site->y, j.end_site->z};
+    skeleton.push_back(std::move(joint));
+  }
+  json frames = json::array();
+  for (int f = 0; f < clip.frames; ++f) frames.push_back(std::vector<double>(clip.frame(f), clip.frame(f) + clip.stride()));
+  return {{"skeleton", skeleton}, {"frame_time", clip.frame_time}, {"frames", frames}};
+}
+
+}  // namespace
+
+MotionInput read_motion(const json& value, const std::string& field, MotionForm* form) {
+  require_fields(value, field, {"bvh", "joint_map", "skeleton", "frame_time", "frames"});
+  MotionInput motion;
+  if (value.contains("bvh")) {
+    if (value.contains("skeleton") || value.contains("frames") || value.contains("frame_time")) {
+      throw bad_field(field, "'" + field + "' is either {\"bvh\"} or {\"skeleton\", \"frame_time\", \"frames\"}, not both");
+    }
+    if (!value.at("bvh").is_string()) throw bad_field(join(field, "bvh"), "'" + join(field, "bvh") + "' must be a string of BVH text");
+    auto clip = parse_bvh(value.at("bvh").get_ref<const std::string&>());
+    if (!clip.ok()) throw unusable_motion(join(field, "bvh"), join(field, "bvh") + ": " + clip.message());
+    motion.clip = std::move(clip).value();
+    if (form) *form = MotionForm::kBvh;
+  } else if (value.contains("skeleton")) {
+    motion.clip = read_arrays(value, field);
+    if (form) *form = MotionForm::kArrays;
+  } else {
+    throw bad_field(join(field, "bvh"), "'" + field + "' needs \"bvh\" text or \"skeleton\", \"frame_time\" and \"frames\"");
+  }
   if (value.contains("joint_map")) {
-    const nlohmann::json& map = value.at("joint_map");
+    const json& map = value.at("joint_map");
     const std::string map_field = join(field, "joint_map");
     if (!map.is_object()) throw bad_field(map_field, "'" + map_field + "' must map model joint names to the rig's");
     std::map<std::string, std::string> names;
@@ -29,16 +141,18 @@ MotionInput read_motion(const nlohmann::json& value, const std::string& field) {
   return motion;
 }
 
-nlohmann::json write_motion(const Clip& clip) { return {{"bvh", format_bvh(clip)}}; }
+json write_motion(const Clip& clip, MotionForm form) {
+  return form == MotionForm::kArrays ? write_arrays(clip) : json{{"bvh", format_bvh(clip)}};
+}
 
-nlohmann::json contacts_json(const ContactLabels& contacts) {
-  nlohmann::json out = nlohmann::json::array();
+json contacts_json(const ContactLabels& contacts) {
+  json out = json::array();
   for (const auto& c : contacts) out.push_back({c[0], c[1]});
   return out;
 }
 
-nlohmann::json stylized_json(const StylizedMotion& motion) {
-  return {{"motion", write_motion(motion.clip)},
+json stylized_json(const StylizedMotion& motion, MotionForm form) {
+  return {{"motion", write_motion(motion.clip, form)},
           {"contacts", contacts_json(motion.contacts)},
           {"frames", motion.clip.frames},
           {"fps", motion.clip.fps()}};

@@ -170,14 +170,15 @@ void Service::transfer(const httplib::Request& http, httplib::Response& response
   const json body = parse_body(http.body);
   require_fields(body, "", {"content", "style", "trajectory", "hip_from", "factors", "speed_scale"});
   TransferRequest request;
-  request.content = read_motion(required(body, "content"), "content");
+  MotionForm form;
+  request.content = read_motion(required(body, "content"), "content", &form);
   request.style = read_style(required(body, "style"), "style");
   if (body.contains("trajectory")) request.trajectory = read_motion(body.at("trajectory"), "trajectory");
   if (body.contains("hip_from")) request.hip_from = read_motion(body.at("hip_from"), "hip_from");
   request.factors = read_factors(body, "factors", {});
   request.speed_scale = number_field(body, "", "speed_scale", 1.0, 0.05, 4.0);
   const auto outcome = await(batcher_.submit(std::move(request), deadline, client_gone(http)), deadline);
-  send_json(response, 200, stylized_json(outcome.result.value()));
+  send_json(response, 200, stylized_json(outcome.result.value(), form));
 }
 
 void Service::project(const httplib::Request& http, httplib::Response& response) {
@@ -185,11 +186,12 @@ void Service::project(const httplib::Request& http, httplib::Response& response)
   const json body = parse_body(http.body);
   require_fields(body, "", {"motion", "speed_scale", "hip_from"});
   ProjectRequest request;
-  request.motion = read_motion(required(body, "motion"), "motion");
+  MotionForm form;
+  request.motion = read_motion(required(body, "motion"), "motion", &form);
   if (body.contains("hip_from")) request.hip_from = read_motion(body.at("hip_from"), "hip_from");
   request.speed_scale = number_field(body, "", "speed_scale", 1.0, 0.05, 4.0);
   const auto outcome = await(batcher_.submit(std::move(request), deadline, client_gone(http)), deadline);
-  send_json(response, 200, stylized_json(outcome.result.value()));
+  send_json(response, 200, stylized_json(outcome.result.value(), form));
 }
 
 void Service::interpolate(const httplib::Request& http, httplib::Response& response) {
@@ -197,7 +199,8 @@ void Service::interpolate(const httplib::Request& http, httplib::Response& respo
   const json body = parse_body(http.body);
   require_fields(body, "", {"content", "target", "steps", "speed_scale"});
   InterpolateRequest request;
-  request.content = read_motion(required(body, "content"), "content");
+  MotionForm form;
+  request.content = read_motion(required(body, "content"), "content", &form);
   request.target = read_style(required(body, "target"), "target");
   const json& steps = required(body, "steps");
   if (!steps.is_array() || steps.empty() || steps.size() > 64) {
@@ -212,7 +215,7 @@ void Service::interpolate(const httplib::Request& http, httplib::Response& respo
   if (!result.ok()) throw engine_error(result.message());
   json results = json::array();
   for (size_t i = 0; i < result.value().size(); ++i) {
-    json r = stylized_json(result.value()[i]);
+    json r = stylized_json(result.value()[i], form);
     const StyleFactors& f = request.steps[i];
     r["factors"] = {{"style", f.style}, {"contact", f.contact}, {"trajectory", f.trajectory}};
     results.push_back(std::move(r));
@@ -225,7 +228,8 @@ void Service::edit_contacts(const httplib::Request& http, httplib::Response& res
   const json body = parse_body(http.body);
   require_fields(body, "", {"motion", "contacts", "footsteps", "swap_legs", "lambda", "sigma", "iterations"});
   ContactEditRequest request;
-  request.motion = read_motion(required(body, "motion"), "motion");
+  MotionForm form;
+  request.motion = read_motion(required(body, "motion"), "motion", &form);
   if (body.contains("contacts") + body.contains("footsteps") + body.contains("swap_legs") != 1) {
     throw bad_field("contacts", "give exactly one of 'contacts', 'footsteps' and 'swap_legs'");
   }
@@ -277,7 +281,7 @@ void Service::edit_contacts(const httplib::Request& http, httplib::Response& res
     throw engine_error(m);
   }
   const ContactEditResult& r = result.value();
-  json out = stylized_json(r.motion);
+  json out = stylized_json(r.motion, form);
   out["requested_contacts"] = contacts_json(r.requested);
   out["agreement_before"] = r.agreement_before;
   out["agreement_after"] = r.agreement_after;

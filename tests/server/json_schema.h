@@ -1,6 +1,6 @@
 // Just enough JSON Schema to check proto/'s examples and the server's answers against proto/'s
 // schemas: $ref to sibling files, type, required, properties, additionalProperties, items,
-// minItems/maxItems, minimum/maximum, enum, oneOf. Returns the first problem, or "".
+// minItems/maxItems, minimum/maximum, enum, oneOf; a type may be a list. Returns the first problem, or "".
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -28,11 +28,17 @@ inline std::string schema_problem(const nlohmann::json& value, const nlohmann::j
     if (!found) return where + ": not one of the enum";
   }
   if (schema.contains("type")) {
-    const std::string type = schema["type"];
-    const bool ok = (type == "object" && value.is_object()) || (type == "array" && value.is_array()) ||
-                    (type == "string" && value.is_string()) || (type == "number" && value.is_number()) ||
-                    (type == "integer" && value.is_number_integer()) || (type == "boolean" && value.is_boolean());
-    if (!ok) return where + ": not of type " + type;
+    // One type name, or a list of them.
+    const json types = schema["type"].is_array() ? schema["type"] : json::array({schema["type"]});
+    bool ok = false;
+    for (const json& t : types) {
+      const std::string type = t;
+      ok |= (type == "object" && value.is_object()) || (type == "array" && value.is_array()) ||
+            (type == "string" && value.is_string()) || (type == "number" && value.is_number()) ||
+            (type == "integer" && value.is_number_integer()) || (type == "boolean" && value.is_boolean()) ||
+            (type == "null" && value.is_null());
+    }
+    if (!ok) return where + ": not of type " + types.dump();
   }
   if (value.is_number()) {
     if (schema.contains("minimum") && value.get<double>() < schema["minimum"].get<double>()) return where + ": below minimum";

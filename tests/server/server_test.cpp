@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "core/motion/bvh.h"
+#include "server/motion_codec.h"
 #include "server_process.h"
 
 namespace motionstyle::testing {
@@ -64,21 +65,57 @@ TEST(Server, TransferReturnsABvhOnTheContentsSkeleton) {
   EXPECT_EQ(out["contacts"].size(), static_cast<size_t>(clip.value().frames));
 }
 
+// The sample walk as a Motion in the JSON-array form, which carries full double precision.
+json walk_arrays() {
+  return server::write_motion(parse_bvh(walk_bvh()).value(), server::MotionForm::kArrays);
+}
+
+double largest_difference(const json& a, const json& b) {
+  double worst = 0;
+  EXPECT_EQ(a.size(), b.size());
+  for (size_t f = 0; f < std::min(a.size(), b.size()); ++f) {
+    EXPECT_EQ(a[f].size(), b[f].size());
+    for (size_t i = 0; i < std::min(a[f].size(), b[f].size()); ++i) {
+      worst = std::max(worst, std::fabs(a[f][i].get<double>() - b[f][i].get<double>()));
+    }
+  }
+  return worst;
+}
+
 TEST(Server, ConcurrentBatchedResultsEqualUnbatchedOnes) {
-  const json body = {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "youthful"}}}};
+  const json body = {{"content", walk_arrays()}, {"style", {{"name", "youthful"}}}};
   const json alone = post("/transfer", body, 200);
+  ASSERT_TRUE(alone["motion"].contains("frames"));
   std::vector<std::future<json>> results;
   for (int i = 0; i < 32; ++i) results.push_back(std::async(std::launch::async, [&] { return post("/transfer", body, 200); }));
-  const Clip expected = parse_bvh(alone["motion"]["bvh"].get<std::string>()).value();
   for (auto& r : results) {
     const json j = r.get();
     ASSERT_TRUE(j.contains("motion"));
-    const Clip got = parse_bvh(j["motion"]["bvh"].get<std::string>()).value();
-    ASSERT_EQ(got.values.size(), expected.values.size());
-    double worst = 0;
-    for (size_t i = 0; i < got.values.size(); ++i) worst = std::max(worst, std::fabs(got.values[i] - expected.values[i]));
-    EXPECT_LT(worst, 1e-3);  // Degrees and cm, printed with 6 decimals; batching reorders sums.
+    // Degrees and cm. The networks run in float32 and other batch sizes get other BLAS/oneDNN
+    // kernels (other orders of the same sums): measured up to 5.6e-5, about 3e-6 of the value.
+    EXPECT_LT(largest_difference(j["motion"]["frames"], alone["motion"]["frames"]), 1e-4);
   }
+}
+
+TEST(Server, MotionsAsJsonArraysAreAnsweredInArraysAndMatchTheBvhForm) {
+  const json from_bvh = post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}}, 200);
+  const json from_arrays = post("/transfer", {{"content", walk_arrays()}, {"style", {{"name", "elderly"}}}}, 200);
+  ASSERT_TRUE(from_arrays["motion"].contains("skeleton"));
+  EXPECT_FALSE(from_arrays["motion"].contains("bvh"));
+  const Clip bvh_answer = parse_bvh(from_bvh["motion"]["bvh"].get<std::string>()).value();
+  const json bvh_rows = server::write_motion(bvh_answer, server::MotionForm::kArrays);
+  EXPECT_EQ(from_arrays["motion"]["skeleton"], bvh_rows["skeleton"]);
+  // The BVH text carries 6 decimals.
+  EXPECT_LT(largest_difference(from_arrays["motion"]["frames"], bvh_rows["frames"]), 1e-5 + 5e-7);
+  EXPECT_EQ(from_arrays["contacts"], from_bvh["contacts"]);
+
+  json broken = walk_arrays();
+  broken["skeleton"][3]["parent"] = "NoSuchJoint";
+  const json error = post("/project", {{"motion", broken}}, 400);
+  EXPECT_EQ(error["error"]["field"], "motion.skeleton[3].parent");
+  json nan_like = walk_arrays();
+  nan_like["frames"][2][5] = "x";
+  EXPECT_EQ(post("/project", {{"motion", nan_like}}, 422)["error"]["field"], "motion.frames[2]");
 }
 
 TEST(Server, EveryOtherEndpointAnswers) {
