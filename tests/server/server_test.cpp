@@ -91,8 +91,9 @@ TEST(Server, ConcurrentBatchedResultsEqualUnbatchedOnes) {
   for (auto& r : results) {
     const json j = r.get();
     ASSERT_TRUE(j.contains("motion"));
-    // Degrees and cm. The networks run in float32 and other batch sizes get other BLAS/oneDNN
-    // kernels (other orders of the same sums): measured up to 5.6e-5, about 3e-6 of the value.
+    // Degrees and cm. The networks run in float32 and other batch sizes give the same sums in
+    // another order (OpenBLAS tiles rows by position in the batch; oneDNN off changes nothing):
+    // measured up to 5.6e-5, so 1e-5 holds only for the networks' own outputs, not for angles.
     EXPECT_LT(largest_difference(j["motion"]["frames"], alone["motion"]["frames"]), 1e-4);
   }
 }
