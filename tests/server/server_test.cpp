@@ -93,7 +93,7 @@ TEST(Server, ConcurrentBatchedResultsEqualUnbatchedOnes) {
     ASSERT_TRUE(j.contains("motion"));
     // Degrees and cm. The networks run in float32 and other batch sizes give the same sums in
     // another order (OpenBLAS tiles rows by position in the batch; oneDNN off changes nothing):
-    // measured up to 5.6e-5, so 1e-5 holds only for the networks' own outputs, not for angles.
+    // measured up to 5.6e-5 on the written channels, so 1e-5 there is out of float32's reach.
     EXPECT_LT(largest_difference(j["motion"]["frames"], alone["motion"]["frames"]), 1e-4);
   }
 }
