@@ -3,6 +3,8 @@
 // flight and exit 0.
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
+
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -26,6 +28,9 @@ void on_signal(int) { stop_requested = true; }
 int main(int argc, char** argv) {
   using namespace motionstyle;
   using namespace motionstyle::server;
+  // glibc gives each thread that allocates an arena of its own (up to 8 per core); with one
+  // thread per connection that is memory that grows with the number of connections seen.
+  mallopt(M_ARENA_MAX, 2);
   auto config = parse_server_config(std::vector<std::string>(argv + 1, argv + argc));
   if (!config.ok()) {
     std::cerr << config.message() << (config.message().back() == '\n' ? "" : "\n");
