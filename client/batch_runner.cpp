@@ -37,7 +37,12 @@ class Progress {
       std::fprintf(stderr, "\n");
     } else if (style_ == ProgressStyle::kBar) {
       if (job.state == "failed") std::fprintf(stderr, "\r\033[Krow %d failed: %s\n", job.row, job.error.c_str());
-      draw();
+      // Ten redraws a second are enough for an eye, and cheap for a terminal over ssh.
+      const Clock::time_point now = Clock::now();
+      if (finished_ == total_ || now - last_draw_ > std::chrono::milliseconds(100)) {
+        last_draw_ = now;
+        draw();
+      }
     }
   }
 
@@ -61,7 +66,7 @@ class Progress {
 
   ProgressStyle style_;
   int total_;
-  Clock::time_point start_;
+  Clock::time_point start_, last_draw_{};
   std::mutex mutex_;
   int finished_ = 0, failed_ = 0, skipped_ = 0;
 };
@@ -77,10 +82,10 @@ void remove_partial_files(const fs::path& output) {
   }
 }
 
-JobOutcome run_job(const BatchJob& job, const fs::path& output, ServerPool& pool) {
+JobOutcome run_job(const BatchJob& job, const fs::path& output, const nlohmann::json& joint_map, ServerPool& pool) {
   JobOutcome outcome{job.row, job.output, "failed", "", 0, 0};
   const Clock::time_point start = Clock::now();
-  auto body = transfer_body(job.spec, nullptr);
+  auto body = transfer_body(job.spec, joint_map);
   if (!body.ok()) {
     outcome.error = body.message();
     return outcome;
@@ -154,7 +159,7 @@ BatchSummary run_batch_jobs(const std::vector<BatchJob>& jobs, const BatchOption
   auto worker = [&] {
     for (size_t i = next++; i < pending.size(); i = next++) {
       const BatchJob& job = *pending[i];
-      JobOutcome outcome = run_job(job, fs::path(options.out_dir) / job.output, pool);
+      JobOutcome outcome = run_job(job, fs::path(options.out_dir) / job.output, options.joint_map, pool);
       progress.finished(outcome);
       std::lock_guard<std::mutex> lock(mutex);
       for (JobOutcome& j : summary.jobs) {
@@ -175,6 +180,7 @@ namespace {
 const char* kBatchUsage =
     "usage: motionstyle batch MANIFEST --out-dir DIR [--server URL[,URL...]] [--concurrency N] [--range A-B]\n"
     "         [--api-key KEY] [--retries N] [--timeout SECONDS] [--progress bar|lines|none] [--summary FILE]\n"
+    "         [--joint-map MAP.json]\n"
     "  MANIFEST: CSV with a header row, or a JSON list of objects, with the columns content, style (a BVH\n"
     "  path or a style name), output (under DIR), and optionally style_weight, contact_weight,\n"
     "  trajectory_weight, speed_scale, trajectory. Rows count from 1; --range 11-20 runs those rows only.\n"
@@ -185,7 +191,7 @@ const char* kBatchUsage =
 
 int run_batch(const std::vector<std::string>& args) {
   Arguments a(args, {"--out-dir", "--server", "--concurrency", "--range", "--api-key", "--retries", "--timeout",
-                     "--progress", "--summary"}, {"--count"});
+                     "--progress", "--summary", "--joint-map"}, {"--count"});
   if (a.has("--help")) return std::cout << kBatchUsage, 0;
   BatchOptions options;
   options.concurrency = static_cast<int>(a.number("--concurrency", options.concurrency));
@@ -211,6 +217,9 @@ int run_batch(const std::vector<std::string>& args) {
   options.servers = servers.value();
   const char* env_key = std::getenv("MOTIONSTYLE_API_KEY");
   options.api_key = a.get("--api-key", env_key ? env_key : "");
+  auto joint_map = read_joint_map_json(a.get("--joint-map"));
+  if (!joint_map.ok()) return fail(joint_map.message());
+  options.joint_map = joint_map.value();
   if (a.has("--range")) {
     auto range = parse_row_range(a.get("--range"));
     if (!range.ok()) return fail(range.message());

@@ -18,6 +18,7 @@ enum class ProgressStyle { kBar, kLines, kNone };
 struct BatchOptions {
   std::vector<std::string> servers;  // Base URLs; jobs go round-robin.
   std::string api_key;
+  nlohmann::json joint_map;  // The rig's joint names (an object), or null: sent with every clip.
   std::string out_dir;
   int concurrency = 4;  // Requests in flight at once.
   int first_row = 1;    // --range, both included.
