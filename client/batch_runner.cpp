@@ -211,12 +211,10 @@ int run_batch(const std::vector<std::string>& args) {
   if (a.positional().size() != 1 || !a.has("--out-dir")) return fail("a MANIFEST and --out-dir are required");
   if (options.concurrency < 1 || options.concurrency > 1024) return fail("--concurrency must be 1 to 1024");
   options.out_dir = a.get("--out-dir");
-  const char* env_server = std::getenv("MOTIONSTYLE_SERVER");
-  auto servers = parse_server_list(a.get("--server", env_server ? env_server : "http://127.0.0.1:8080"));
-  if (!servers.ok()) return fail(servers.message());
-  options.servers = servers.value();
-  const char* env_key = std::getenv("MOTIONSTYLE_API_KEY");
-  options.api_key = a.get("--api-key", env_key ? env_key : "");
+  auto target = server_target(a, "http://127.0.0.1:8080");
+  if (!target.ok()) return fail(target.message());
+  options.servers = target.value().servers;
+  options.api_key = target.value().api_key;
   auto joint_map = read_joint_map_json(a.get("--joint-map"));
   if (!joint_map.ok()) return fail(joint_map.message());
   options.joint_map = joint_map.value();

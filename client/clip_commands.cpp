@@ -81,11 +81,6 @@ struct Runner {
   }
 };
 
-std::string env_or(const char* name, const std::string& fallback) {
-  const char* v = std::getenv(name);
-  return v && *v ? v : fallback;
-}
-
 // Loads the engine for --local, or opens the servers of --server; nullopt after telling why.
 std::optional<Runner> open_runner(const std::string& command, Arguments& a) {
   Runner r;
@@ -107,18 +102,12 @@ std::optional<Runner> open_runner(const std::string& command, Arguments& a) {
     r.stylizer = stylizer.value();
     return r;
   }
-  const std::string list = a.get("--server", env_or("MOTIONSTYLE_SERVER", ""));
-  if (list.empty()) {
-    return fail(command, "give --server URL (or set MOTIONSTYLE_SERVER), or --local to run the engine in-process"),
-           std::nullopt;
-  }
-  auto servers = parse_server_list(list);
-  if (!servers.ok()) return fail(command, servers.message()), std::nullopt;
+  auto target = server_target(a, "");
+  if (!target.ok()) return fail(command, target.message() + ", or --local to run the engine in-process"), std::nullopt;
   auto map = read_joint_map_json(a.get("--joint-map"));
   if (!map.ok()) return fail(command, map.message()), std::nullopt;
   r.joint_map = map.value();
-  r.pool = std::make_unique<ServerPool>(servers.value(), a.get("--api-key", env_or("MOTIONSTYLE_API_KEY", "")), timeout,
-                                        retry);
+  r.pool = std::make_unique<ServerPool>(target.value().servers, target.value().api_key, timeout, retry);
   return r;
 }
 

@@ -135,12 +135,10 @@ int run_load(const std::vector<std::string>& args) {
   if (base.max_seconds <= 0 || base.max_requests < 1) return fail("--duration and --requests must be positive");
   auto levels = number_list(a.get(closed ? "--concurrency" : "--rate"), closed ? "--concurrency" : "--rate");
   if (!levels.ok()) return fail(levels.message());
-  const char* env_server = std::getenv("MOTIONSTYLE_SERVER");
-  auto servers = parse_server_list(a.get("--server", env_server ? env_server : "http://127.0.0.1:8080"));
-  if (!servers.ok()) return fail(servers.message());
-  target.servers = servers.value();
-  const char* env_key = std::getenv("MOTIONSTYLE_API_KEY");
-  target.api_key = a.get("--api-key", env_key ? env_key : "");
+  auto where = server_target(a, "http://127.0.0.1:8080");
+  if (!where.ok()) return fail(where.message());
+  target.servers = where.value().servers;
+  target.api_key = where.value().api_key;
   if (Status s = describe_request(a.get("--endpoint", "transfer"), a, &target); !s.ok()) return fail(s.message());
 
   std::string csv = "mode,level,offered_per_s,achieved_per_s,sent,ok,errors,started_late,p50_ms,p90_ms,p95_ms,p99_ms,"

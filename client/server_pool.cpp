@@ -1,5 +1,7 @@
 #include "client/server_pool.h"
 
+#include "client/arguments.h"
+
 #include <httplib.h>
 
 #include <chrono>
@@ -42,6 +44,16 @@ Result<std::vector<std::string>> parse_server_list(const std::string& list) {
   }
   if (servers.empty()) return Status::Error("no server given (--server http://HOST:PORT[,...])");
   return servers;
+}
+
+Result<ServerTarget> server_target(const Arguments& args, const std::string& fallback) {
+  const char* env_server = std::getenv("MOTIONSTYLE_SERVER");
+  const std::string list = args.get("--server", env_server && *env_server ? env_server : fallback);
+  if (list.empty()) return Status::Error("give --server URL (or set MOTIONSTYLE_SERVER)");
+  auto servers = parse_server_list(list);
+  if (!servers.ok()) return servers.status();
+  const char* env_key = std::getenv("MOTIONSTYLE_API_KEY");
+  return ServerTarget{servers.value(), args.get("--api-key", env_key ? env_key : "")};
 }
 
 double retry_delay_seconds(int retry, std::optional<double> retry_after, const RetryPolicy& policy, std::mt19937_64& rng) {

@@ -16,6 +16,16 @@ namespace motionstyle {
 // "http://host:port[,http://host2:port...]" (a missing scheme means http) as base URLs.
 Result<std::vector<std::string>> parse_server_list(const std::string& list);
 
+class Arguments;
+
+// Where a command sends its requests: --server (else MOTIONSTYLE_SERVER, else `fallback`), and
+// --api-key (else MOTIONSTYLE_API_KEY). Fails when no server is given and there is no fallback.
+struct ServerTarget {
+  std::vector<std::string> servers;
+  std::string api_key;
+};
+Result<ServerTarget> server_target(const Arguments& args, const std::string& fallback);
+
 struct RetryPolicy {
   int retries = 4;             // Further tries after the first.
   double base_seconds = 0.25;  // First backoff; doubles each retry.
