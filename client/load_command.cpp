@@ -78,15 +78,13 @@ std::string errors_text(const StepReport& r) {
   return text.empty() ? "-" : text;
 }
 
-std::string one_decimal(double v);
-
-std::string ms(std::optional<double> seconds) { return seconds ? one_decimal(*seconds * 1000) : "-"; }
-
 std::string one_decimal(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.1f", v);
   return buffer;
 }
+
+std::string ms(std::optional<double> seconds) { return seconds ? one_decimal(*seconds * 1000) : "-"; }
 
 void print_row(const StepReport& r) {
   std::printf("%-6s %7g %9.1f %9.1f %6d %6d %-12s %7.1f %7.1f %7.1f %7.1f %7.1f %8s %8s %6s\n", r.mode.c_str(), r.level,

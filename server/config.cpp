@@ -78,7 +78,7 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
       {"--max-delay-ms", {&c.batcher.max_delay_ms, 0, 1000}},
       {"--max-queue", {&c.batcher.max_queue, 1, 100000}},
       {"--request-timeout-ms", {&c.service.request_timeout_ms, 1, 3600000}},
-      {"--http-threads", {&c.http_threads, 2, 4096}}};
+      {"--http-threads", {&c.service.http_threads, 2, 4096}}};
   for (const auto& [flag, target] : integers) {
     if (!values.count(flag)) continue;
     auto v = to_int(flag, values[flag], std::get<1>(target), std::get<2>(target));

@@ -17,10 +17,6 @@ struct ServerConfig {
   std::string models = "models/default";
   int intra_op_threads = 1;  // Per worker: workers x threads should fit the cores.
   std::string api_key_file;
-  // Connections served at once. cpp-httplib gives each open connection a thread, and a kept-alive
-  // connection keeps it while idle, so this must exceed the clients' connections (not the cores):
-  // with 8, a load test's 64 kept-alive connections waited seconds for a thread.
-  int http_threads = 128;
   BatcherOptions batcher;
   ServiceOptions service;
 };

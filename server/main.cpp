@@ -48,10 +48,6 @@ int main(int argc, char** argv) {
   }
   Service service(stylizer.value(), c.batcher, c.service);
   httplib::Server http;
-  const size_t http_threads = static_cast<size_t>(c.http_threads);
-  http.new_task_queue = [http_threads] { return new httplib::ThreadPool(http_threads); };
-  // An idle kept-alive connection gives its thread back after 2 s (httplib's default is 5).
-  http.set_keep_alive_timeout(2);
   service.install(http);
   const int port = c.port == 0 ? http.bind_to_any_port(c.host) : (http.bind_to_port(c.host, c.port) ? c.port : -1);
   if (port < 0) {

@@ -344,6 +344,10 @@ Status Service::warm_up(const Clip& clip) {
 }
 
 void Service::install(httplib::Server& http) {
+  const size_t threads = static_cast<size_t>(std::max(2, options_.http_threads));
+  http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  // An idle kept-alive connection gives its thread back after 2 s (httplib's default is 5).
+  http.set_keep_alive_timeout(2);
   http.set_payload_max_length(options_.max_body_bytes);
   // Small responses must not wait for the peer's delayed ACK (Nagle).
   http.set_tcp_nodelay(true);

@@ -20,13 +20,17 @@ struct ServiceOptions {
   size_t max_body_bytes = 64u << 20;  // Beyond this: 413.
   int request_timeout_ms = 60000;     // Default deadline; X-Request-Timeout-Ms lowers it.
   std::vector<std::string> api_keys;  // Empty: no authentication.
+  // Connections served at once. cpp-httplib gives each open connection a thread, and a kept-alive
+  // connection keeps it while idle, so this must exceed the clients' connections (not the cores):
+  // with 8, a load test's 64 kept-alive connections waited seconds for a thread.
+  int http_threads = 128;
 };
 
 class Service {
  public:
   Service(std::shared_ptr<const Stylizer> stylizer, const BatcherOptions& batcher, const ServiceOptions& options);
 
-  // Registers the routes and handlers on `http`.
+  // Registers the routes and handlers on `http`, and sets its connection threads and limits.
   void install(httplib::Server& http);
   // Runs `clip` through the engine once, then /readyz answers 200.
   Status warm_up(const Clip& clip);
