@@ -156,21 +156,27 @@ int main(int argc, char** argv) {
 
   {
     Running r(stylizer.value(), {cores, 16, 5, 256});
-    closed_loop(r.port, body, 1, 1.0);
-    const auto [rate, latencies] = closed_loop(r.port, body, 1, seconds);
-    const TransferRequest request{{clip, {}}, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {}, 1.0};
-    std::vector<double> direct;
-    const auto end = std::chrono::steady_clock::now() + Seconds(seconds);
-    while (std::chrono::steady_clock::now() < end) {
-      const auto t0 = std::chrono::steady_clock::now();
-      auto result = stylizer.value()->transfer(request);
-      // The server also writes the BVH text of the result.
-      if (result.ok()) (void)format_bvh(result.value().clip);
-      direct.push_back(Seconds(std::chrono::steady_clock::now() - t0).count());
+    // The 2 s clip, where the fixed cost of HTTP and JSON weighs most, and the whole 9 s walk.
+    const Clip walk = read_bvh_file(root + "/data/samples/dataset-2_walk_normal_001.bvh").value();
+    for (const Clip* c : std::vector<const Clip*>{&clip, &walk}) {
+      const std::string request_body =
+          nlohmann::json{{"content", {{"bvh", format_bvh(*c)}}}, {"style", {{"name", "elderly"}}}}.dump();
+      closed_loop(r.port, request_body, 1, 1.0);
+      const std::vector<double> latencies = closed_loop(r.port, request_body, 1, seconds).second;
+      const TransferRequest request{{*c, {}}, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {}, 1.0};
+      std::vector<double> direct;
+      const auto end = std::chrono::steady_clock::now() + Seconds(seconds);
+      while (std::chrono::steady_clock::now() < end) {
+        const auto t0 = std::chrono::steady_clock::now();
+        auto result = stylizer.value()->transfer(request);
+        // The server also writes the BVH text of the result.
+        if (result.ok()) (void)format_bvh(result.value().clip);
+        direct.push_back(Seconds(std::chrono::steady_clock::now() - t0).count());
+      }
+      std::printf("\nconcurrency 1, %d frames: server p50 %.2f ms, in-process p50 %.2f ms: overhead %.2fx\n", c->frames,
+                  1e3 * percentile(latencies, 0.5), 1e3 * percentile(direct, 0.5),
+                  percentile(latencies, 0.5) / percentile(direct, 0.5));
     }
-    std::printf("\nconcurrency 1: server p50 %.2f ms, in-process p50 %.2f ms: overhead %.2fx\n",
-                1e3 * percentile(latencies, 0.5), 1e3 * percentile(direct, 0.5),
-                percentile(latencies, 0.5) / percentile(direct, 0.5));
     const std::vector<double> at80 = open_loop(r.port, body, 0.8 * peak, seconds);
     std::printf("open loop at 80%% of peak (%.1f req/s): p50 %.1f ms, p99 %.1f ms (%zu answered)\n", 0.8 * peak,
                 1e3 * percentile(at80, 0.5), 1e3 * percentile(at80, 0.99), at80.size());
