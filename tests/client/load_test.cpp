@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <fstream>
 #include <thread>
 
+#include "client_process.h"
 #include "fake_server.h"
+#include "server/server_process.h"
 
 namespace motionstyle::testing {
 namespace {
@@ -138,6 +141,24 @@ TEST(Load, ErrorsAreCountedByStatusAndKeptOutOfTheLatency) {
   EXPECT_EQ(down.errors.at("connection"), 3);
   EXPECT_EQ(down.ok, 0);
   EXPECT_FALSE(down.server_queue_seconds.has_value());
+}
+
+TEST(Load, TheCommandWritesOneCsvRowPerStep) {
+  DelayServer server;
+  const std::string dir = scratch_dir();
+  std::ofstream(dir + "/body.json") << "{}";
+  ASSERT_EQ(run_client({"load", "--server", server.target().servers[0], "--concurrency", "1,2", "--requests", "6", "--body",
+                        dir + "/body.json", "--csv", dir + "/load.csv"},
+                       dir + "/load.out", dir + "/load.err"), 0)
+      << read_text(dir + "/load.err");
+  const std::string csv = read_text(dir + "/load.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "mode,level,offered_per_s,achieved_per_s,sent,ok,errors,started_late,p50_ms,p90_ms,p95_ms,p99_ms,max_ms,"
+            "mean_ms,server_queue_ms,server_compute_ms,server_batch_windows");
+  EXPECT_NE(csv.find("\nclosed,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nclosed,2,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",6,6,-,0,"), std::string::npos) << csv;  // Sent, ok, no errors, none late.
+  EXPECT_NE(read_text(dir + "/load.out").find("achieved/s"), std::string::npos);
 }
 
 TEST(Load, PercentilesAreNearestRank) {

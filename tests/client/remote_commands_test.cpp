@@ -74,5 +74,21 @@ TEST(RemoteCommands, SwapLegsAndMetricsRunOnTheServer) {
   EXPECT_TRUE(report["style"]["scores"].contains("elderly"));
 }
 
+TEST(LocalCommands, TransferAndMetricsRunInProcessOnTheBundledModel) {
+  const std::string dir = scratch_dir();
+  const std::string out = dir + "/local_transfer.bvh";
+  ASSERT_EQ(run_client({"transfer", "--content", sample_path("dataset-2_walk_normal_001"), "--style-name", "elderly",
+                        "-o", out, "--local", "--models", source_path("models/default")},
+                       dir + "/o", dir + "/e"), 0)
+      << read_text(dir + "/e");
+  ASSERT_TRUE(parse_bvh(read_text(out)).ok());
+  ASSERT_EQ(run_client({"metrics", "--motion", out, "--local", "--models", source_path("models/default")},
+                       dir + "/local_metrics.json", dir + "/e"), 0)
+      << read_text(dir + "/e");
+  const nlohmann::json report = nlohmann::json::parse(read_text(dir + "/local_metrics.json"));
+  EXPECT_EQ(report["contacts_against"], "hip_velocity");
+  EXPECT_GT(report["contact_precision"].get<double>(), 0.5);
+}
+
 }  // namespace
 }  // namespace motionstyle::testing
