@@ -6,7 +6,9 @@ info:
     Motion style transfer with separate control of style, foot-contact timing and trajectory
     (Tang et al., SIGGRAPH Asia 2024). Motions travel as BVH text inside JSON, or as the same data in JSON arrays; an answer uses the form of its request (proto/motion.schema.json).
     Every error body is proto/error.response.schema.json. Every response carries X-Request-Id
-    (the request's, when it sent one). Send bodies as application/json.
+    (the request's, when it sent one). Send bodies as application/json; /transfer and /project
+    also take the clip alone as a text/plain (or application/octet-stream) BVH body, with their
+    options in the query string, and answer its BVH text.
     When the server has API keys, every route except /healthz, /readyz and GET /metrics needs
     `X-API-Key: KEY` or `Authorization: Bearer KEY`.
     `X-Request-Timeout-Ms` lowers the request's deadline (default 60 s): past it, 504.
@@ -20,19 +22,35 @@ components:
         application/json:
           schema: {$ref: 'proto/error.response.schema.json'}
     Stylized:
-      description: The motion on the input's skeleton and frame rate, with its detected contacts.
+      description: The motion on the input's skeleton and frame rate, with its detected contacts; for a BVH body, the BVH text alone (X-Motion-Frames gives its frame count).
       content:
         application/json:
           schema: {$ref: 'proto/stylized.response.schema.json'}
+        text/plain:
+          schema: {type: string}
+  parameters:
+    speed_scale:
+      name: speed_scale
+      in: query
+      description: With a BVH body only. Hip-velocity scale, 0.05 to 4 (default 1).
+      schema: {type: number, minimum: 0.05, maximum: 4}
 paths:
   /transfer:
     post:
       summary: Restyle a content clip; each factor interpolates content -> target.
+      parameters:
+        - {name: style, in: query, description: With a BVH body only (then required). A style name (GET /styles)., schema: {type: string}}
+        - {name: style_weight, in: query, description: With a BVH body only. 0 to 1 (default 1)., schema: {type: number, minimum: 0, maximum: 1}}
+        - {name: contact_weight, in: query, description: With a BVH body only. 0 to 1 (default 0)., schema: {type: number, minimum: 0, maximum: 1}}
+        - {name: trajectory_weight, in: query, description: With a BVH body only. 0 to 1 (default 0)., schema: {type: number, minimum: 0, maximum: 1}}
+        - {$ref: '#/components/parameters/speed_scale'}
       requestBody:
         required: true
         content:
           application/json:
             schema: {$ref: 'proto/transfer.request.schema.json'}
+          text/plain:
+            schema: {type: string, description: The content clip as BVH text.}
       responses:
         '200': {$ref: '#/components/responses/Stylized'}
         default: {$ref: '#/components/responses/Error'}
@@ -75,11 +93,15 @@ paths:
   /project:
     post:
       summary: Encode and decode through the manifold (clean-up), optionally with scaled or replaced hip velocity.
+      parameters:
+        - {$ref: '#/components/parameters/speed_scale'}
       requestBody:
         required: true
         content:
           application/json:
             schema: {$ref: 'proto/project.request.schema.json'}
+          text/plain:
+            schema: {type: string, description: The motion as BVH text.}
       responses:
         '200': {$ref: '#/components/responses/Stylized'}
         default: {$ref: '#/components/responses/Error'}
@@ -124,7 +146,7 @@ paths:
         default: {$ref: '#/components/responses/Error'}
   /styles:
     get:
-      summary: The named style clips bundled with the model, for {"style": {"name": ...}}.
+      summary: 'The named style clips bundled with the model, for {"style": {"name": ...}}.'
       responses:
         '200': {description: 'styles: [{name, seconds}]'}
         default: {$ref: '#/components/responses/Error'}

@@ -63,7 +63,9 @@ struct Running {
 };
 
 // Closed loop: `clients` threads each sending the next request when the last one answers.
-std::pair<double, std::vector<double>> closed_loop(int port, const std::string& body, int clients, double seconds) {
+std::pair<double, std::vector<double>> closed_loop(int port, const std::string& body, int clients, double seconds,
+                                                   const std::string& path = "/transfer",
+                                                   const std::string& content_type = "application/json") {
   std::atomic<long> done{0};
   std::vector<std::vector<double>> latencies(clients);
   const auto end = std::chrono::steady_clock::now() + Seconds(seconds);
@@ -75,7 +77,7 @@ std::pair<double, std::vector<double>> closed_loop(int port, const std::string& 
       client.set_tcp_nodelay(true);
       while (std::chrono::steady_clock::now() < end) {
         const auto t0 = std::chrono::steady_clock::now();
-        auto r = client.Post("/transfer", body, "application/json");
+        auto r = client.Post(path, body, content_type);
         if (r && r->status == 200) {
           latencies[c].push_back(Seconds(std::chrono::steady_clock::now() - t0).count());
           ++done;
@@ -163,6 +165,9 @@ int main(int argc, char** argv) {
           nlohmann::json{{"content", {{"bvh", format_bvh(*c)}}}, {"style", {{"name", "elderly"}}}}.dump();
       closed_loop(r.port, request_body, 1, 1.0);
       const std::vector<double> latencies = closed_loop(r.port, request_body, 1, seconds).second;
+      // The same clip as a BVH body with the style in the query: no JSON string round trip.
+      const std::vector<double> raw =
+          closed_loop(r.port, format_bvh(*c), 1, seconds, "/transfer?style=elderly", "text/plain").second;
       const TransferRequest request{{*c, {}}, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {}, 1.0};
       std::vector<double> direct;
       const auto end = std::chrono::steady_clock::now() + Seconds(seconds);
@@ -173,9 +178,10 @@ int main(int argc, char** argv) {
         if (result.ok()) (void)format_bvh(result.value().clip);
         direct.push_back(Seconds(std::chrono::steady_clock::now() - t0).count());
       }
-      std::printf("\nconcurrency 1, %d frames: server p50 %.2f ms, in-process p50 %.2f ms: overhead %.2fx\n", c->frames,
-                  1e3 * percentile(latencies, 0.5), 1e3 * percentile(direct, 0.5),
-                  percentile(latencies, 0.5) / percentile(direct, 0.5));
+      std::printf("\nconcurrency 1, %d frames: server p50 %.2f ms (JSON body), %.2f ms (BVH body), in-process p50 %.2f ms: "
+                  "overhead %.2fx (JSON), %.2fx (BVH)\n", c->frames, 1e3 * percentile(latencies, 0.5),
+                  1e3 * percentile(raw, 0.5), 1e3 * percentile(direct, 0.5),
+                  percentile(latencies, 0.5) / percentile(direct, 0.5), percentile(raw, 0.5) / percentile(direct, 0.5));
     }
     const std::vector<double> at80 = open_loop(r.port, body, 0.8 * peak, seconds);
     std::printf("open loop at 80%% of peak (%.1f req/s): p50 %.1f ms, p99 %.1f ms (%zu answered)\n", 0.8 * peak,

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <random>
 
 #include "core/motion/bvh.h"
@@ -78,6 +79,57 @@ ApiError engine_error(const std::string& message) {
   }
   if (message.rfind("unknown style name", 0) == 0) return ApiError(422, "unknown_style", message, "style.name");
   return ApiError(422, "unusable_motion", message, field);
+}
+
+// A body of BVH text (Content-Type text/plain or application/octet-stream) with the options in
+// the query string: `curl --data-binary @walk.bvh 'HOST/transfer?style=elderly'`. It skips the
+// JSON string round trip of the clip, the largest cost outside the networks (bench/RESULTS.md).
+bool bvh_body(const httplib::Request& request) {
+  const std::string type = request.get_header_value("Content-Type");
+  return type.rfind("text/plain", 0) == 0 || type.rfind("application/octet-stream", 0) == 0;
+}
+
+// The query parameters as the JSON fields they stand for: `numbers` must parse as numbers,
+// `strings` stay text, any other name is refused (400), like an unknown field of a JSON body.
+json query_fields(const httplib::Request& request, std::initializer_list<const char*> numbers,
+                  std::initializer_list<const char*> strings) {
+  json out = json::object();
+  const auto listed = [](std::initializer_list<const char*> names, const std::string& key) {
+    return std::any_of(names.begin(), names.end(), [&](const char* n) { return key == n; });
+  };
+  for (const auto& [key, value] : request.params) {
+    if (listed(strings, key)) {
+      out[key] = value;
+    } else if (listed(numbers, key)) {
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0') throw bad_field(key, "query parameter '" + key + "' must be a number");
+      out[key] = v;
+    } else {
+      throw bad_field(key, "unknown query parameter '" + key + "'");
+    }
+  }
+  return out;
+}
+
+// POST /transfer with a BVH body: the content clip, a named style, factors and speed as parameters.
+json transfer_body_from_query(const httplib::Request& request) {
+  const json q = query_fields(request, {"style_weight", "contact_weight", "trajectory_weight", "speed_scale"}, {"style"});
+  if (!q.contains("style")) throw bad_field("style", "query parameter 'style' (a style name, GET /styles) is required");
+  json body = {{"content", {{"bvh", request.body}}}, {"style", {{"name", q["style"]}}}, {"factors", json::object()}};
+  for (const char* factor : {"style", "contact", "trajectory"}) {
+    const std::string key = std::string(factor) + "_weight";
+    if (q.contains(key)) body["factors"][factor] = q[key];
+  }
+  if (q.contains("speed_scale")) body["speed_scale"] = q["speed_scale"];
+  return body;
+}
+
+// The answer to a BVH body: the result's BVH text alone (contacts need the JSON form).
+void send_bvh(httplib::Response& response, const StylizedMotion& motion) {
+  response.status = 200;
+  response.set_header("X-Motion-Frames", std::to_string(motion.clip.frames));
+  response.set_content(format_bvh(motion.clip), "text/plain; charset=utf-8");
 }
 
 ClientGone client_gone(const httplib::Request& request) {
@@ -167,7 +219,8 @@ JobOutcome<T> Service::await(std::optional<std::future<JobOutcome<T>>> future, C
 
 void Service::transfer(const httplib::Request& http, httplib::Response& response) {
   const Clock::time_point deadline = deadline_of(http);
-  const json body = parse_body(http.body);
+  const bool raw = bvh_body(http);
+  const json body = raw ? transfer_body_from_query(http) : parse_body(http.body);
   require_fields(body, "", {"content", "style", "trajectory", "hip_from", "factors", "speed_scale"});
   TransferRequest request;
   MotionForm form;
@@ -178,12 +231,15 @@ void Service::transfer(const httplib::Request& http, httplib::Response& response
   request.factors = read_factors(body, "factors", {});
   request.speed_scale = number_field(body, "", "speed_scale", 1.0, 0.05, 4.0);
   const auto outcome = await(batcher_.submit(std::move(request), deadline, client_gone(http)), deadline);
+  if (raw) return send_bvh(response, outcome.result.value());
   send_json(response, 200, stylized_json(outcome.result.value(), form));
 }
 
 void Service::project(const httplib::Request& http, httplib::Response& response) {
   const Clock::time_point deadline = deadline_of(http);
-  const json body = parse_body(http.body);
+  const bool raw = bvh_body(http);
+  json body = raw ? query_fields(http, {"speed_scale"}, {}) : parse_body(http.body);
+  if (raw) body["motion"] = {{"bvh", http.body}};
   require_fields(body, "", {"motion", "speed_scale", "hip_from"});
   ProjectRequest request;
   MotionForm form;
@@ -191,6 +247,7 @@ void Service::project(const httplib::Request& http, httplib::Response& response)
   if (body.contains("hip_from")) request.hip_from = read_motion(body.at("hip_from"), "hip_from");
   request.speed_scale = number_field(body, "", "speed_scale", 1.0, 0.05, 4.0);
   const auto outcome = await(batcher_.submit(std::move(request), deadline, client_gone(http)), deadline);
+  if (raw) return send_bvh(response, outcome.result.value());
   send_json(response, 200, stylized_json(outcome.result.value(), form));
 }
 

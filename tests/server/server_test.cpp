@@ -119,6 +119,36 @@ TEST(Server, MotionsAsJsonArraysAreAnsweredInArraysAndMatchTheBvhForm) {
   EXPECT_EQ(post("/project", {{"motion", nan_like}}, 422)["error"]["field"], "motion.frames[2]");
 }
 
+TEST(Server, ABvhBodyWithQueryOptionsGetsTheSameClipAsBvhText) {
+  const json as_json = post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "exhausted"}}},
+                                          {"factors", {{"contact", 0.5}}}, {"speed_scale", 1.1}}, 200);
+  auto client = shared_server().client();
+  auto raw = client->Post("/transfer?style=exhausted&contact_weight=0.5&speed_scale=1.1", walk_bvh(), "text/plain");
+  ASSERT_TRUE(raw);
+  ASSERT_EQ(raw->status, 200) << raw->body.substr(0, 300);
+  EXPECT_EQ(raw->get_header_value("Content-Type").rfind("text/plain", 0), 0u);
+  EXPECT_EQ(raw->get_header_value("X-Motion-Frames"), "273");
+  EXPECT_EQ(raw->body, as_json["motion"]["bvh"].get<std::string>());
+
+  auto projected = client->Post("/project?speed_scale=0.9", walk_bvh(), "application/octet-stream");
+  ASSERT_TRUE(projected);
+  EXPECT_EQ(projected->status, 200);
+  EXPECT_TRUE(parse_bvh(projected->body).ok());
+
+  const auto error_of = [&](const std::string& path, const std::string& body, int status) {
+    auto r = client->Post(path.c_str(), body, "text/plain");
+    EXPECT_TRUE(r);
+    if (!r) return json();
+    EXPECT_EQ(r->status, status) << path << ": " << r->body;
+    return json::parse(r->body, nullptr, false)["error"];
+  };
+  EXPECT_EQ(error_of("/transfer", walk_bvh(), 400)["field"], "style");
+  EXPECT_EQ(error_of("/transfer?style=elderly&tempo=2", walk_bvh(), 400)["message"], "unknown query parameter 'tempo'");
+  EXPECT_EQ(error_of("/transfer?style=elderly&speed_scale=fast", walk_bvh(), 400)["field"], "speed_scale");
+  EXPECT_NE(error_of("/project", "HIERARCHY\nROOT Hips\n", 422)["message"].get<std::string>().find("line 3"),
+            std::string::npos);
+}
+
 TEST(Server, EveryOtherEndpointAnswers) {
   const json motion = {{"bvh", walk_bvh()}};
   const json interp = post("/interpolate", {{"content", motion}, {"target", {{"name", "elderly"}}},
