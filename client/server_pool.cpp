@@ -1,13 +1,14 @@
 #include "client/server_pool.h"
 
-#include "client/arguments.h"
-
 #include <httplib.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <thread>
+
+#include "client/arguments.h"
 
 namespace motionstyle {
 namespace {
