@@ -342,12 +342,7 @@ int run_edit_contacts(const std::vector<std::string>& args) {
     return write_result("edit-contacts", a.get("-o"), *answer);
   }
   if (!read_into(*runner, a.get("--motion"), &request.motion)) return fail("edit-contacts", runner->error);
-  if (swap_legs) {
-    auto own = runner->stylizer->contacts(request.motion);
-    if (!own.ok()) return fail("edit-contacts", own.message());
-    request.contacts = own.value();
-    for (auto& c : *request.contacts) std::swap(c[0], c[1]);
-  }
+  request.swap_legs = swap_legs;
   auto result = runner->stylizer->edit_contacts(request);
   if (!result.ok()) return fail("edit-contacts", result.message());
   const ContactEditResult& r = result.value();

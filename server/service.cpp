@@ -290,8 +290,8 @@ void Service::edit_contacts(const httplib::Request& http, httplib::Response& res
   if (body.contains("contacts") + body.contains("footsteps") + body.contains("swap_legs") != 1) {
     throw bad_field("contacts", "give exactly one of 'contacts', 'footsteps' and 'swap_legs'");
   }
-  const bool swap_legs = body.contains("swap_legs");
-  if (swap_legs && body.at("swap_legs") != true) throw bad_field("swap_legs", "'swap_legs' can only be true");
+  request.swap_legs = body.contains("swap_legs");
+  if (request.swap_legs && body.at("swap_legs") != true) throw bad_field("swap_legs", "'swap_legs' can only be true");
   if (body.contains("contacts")) {
     const json& c = body.at("contacts");
     if (!c.is_array()) throw bad_field("contacts", "'contacts' must be a list of [left, right] pairs of 0 or 1");
@@ -304,7 +304,7 @@ void Service::edit_contacts(const httplib::Request& http, httplib::Response& res
       labels.push_back({static_cast<uint8_t>(pair[0].get<int>()), static_cast<uint8_t>(pair[1].get<int>())});
     }
     request.contacts = labels;
-  } else if (!swap_legs) {
+  } else if (!request.swap_legs) {
     const json& steps = body.at("footsteps");
     if (!steps.is_array() || steps.empty()) throw bad_field("footsteps", "'footsteps' must be a non-empty list");
     for (size_t i = 0; i < steps.size(); ++i) {
@@ -322,16 +322,7 @@ void Service::edit_contacts(const httplib::Request& http, httplib::Response& res
   request.sigma = number_field(body, "", "sigma", request.sigma, 0, 1e4);
   request.iterations = integer_field(body, "", "iterations", request.iterations, 0, 2000);
   Result<ContactEditResult> result = Status::Error("not run");
-  await(batcher_.submit([&] {
-          if (swap_legs) {
-            // Each foot takes the other's contacts, as the engine detects them on the motion.
-            auto own = stylizer_->contacts(request.motion);
-            if (!own.ok()) return void(result = own.status());
-            request.contacts = own.value();
-            for (auto& c : *request.contacts) std::swap(c[0], c[1]);
-          }
-          result = stylizer_->edit_contacts(request);
-        }, deadline, client_gone(http)), deadline);
+  await(batcher_.submit([&] { result = stylizer_->edit_contacts(request); }, deadline, client_gone(http)), deadline);
   if (!result.ok()) {
     const std::string& m = result.message();
     if (m.rfind("footsteps", 0) == 0 || m.rfind("contacts", 0) == 0) throw bad_field(m.substr(0, m.find(':')), m);

@@ -27,7 +27,12 @@ Result<ContactLabels> requested_contacts(const ContactEditRequest& request, cons
     }
     return *request.contacts;
   }
-  if (request.footsteps.empty()) return Status::Error("give either contacts or footsteps");
+  if (request.swap_legs) {
+    ContactLabels swapped = own;
+    for (auto& c : swapped) std::swap(c[0], c[1]);
+    return swapped;
+  }
+  if (request.footsteps.empty()) return Status::Error("give contacts, footsteps or swap_legs");
   ContactLabels wanted = own;
   for (size_t i = 0; i < request.footsteps.size(); ++i) {
     const Footstep& step = request.footsteps[i];

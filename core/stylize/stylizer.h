@@ -70,9 +70,10 @@ struct Footstep {
 struct ContactEditRequest {
   MotionInput motion;
   // The wanted contacts per frame of the motion, or, when empty, the motion's own contacts
-  // with `footsteps` planted on top.
+  // with `footsteps` planted on top, or (`swap_legs`) with each foot taking the other's.
   std::optional<ContactLabels> contacts;
   std::vector<Footstep> footsteps;
+  bool swap_legs = false;
   double lambda = 1.0;  // Weight of keeping the ground path (Eq. 6).
   double sigma = 0.1;   // Weight of staying near the original hip velocity.
   int iterations = 200;

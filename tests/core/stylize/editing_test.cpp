@@ -37,6 +37,22 @@ TEST(EditContacts, SwitchingLegsMovesTheContactsTowardTheRequest) {
   EXPECT_GT(result.value().agreement_after, result.value().agreement_before + 0.1);
 }
 
+TEST(EditContacts, SwapLegsAsksForEachFootTheOthersContacts) {
+  const MotionInput motion = sample_input(kWalk);
+  auto own = bundled_stylizer().contacts(motion);
+  ASSERT_TRUE(own.ok());
+  ContactEditRequest request{motion, std::nullopt, {}};
+  request.swap_legs = true;
+  request.iterations = 0;
+  auto result = bundled_stylizer().edit_contacts(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  ASSERT_EQ(result.value().requested.size(), own.value().size());
+  for (size_t f = 0; f < own.value().size(); ++f) {
+    EXPECT_EQ(result.value().requested[f][0], own.value()[f][1]) << f;
+    EXPECT_EQ(result.value().requested[f][1], own.value()[f][0]) << f;
+  }
+}
+
 TEST(EditContacts, AFootstepIsASwingThenAPlant) {
   const MotionInput motion = sample_input(kWalk);
   ContactEditRequest request{motion, std::nullopt, {{1, 100, 110}}};
