@@ -3,7 +3,6 @@ add_library(motionstyle_client_lib
   arguments.cpp
   inspect.cpp
   joint_map.cpp
-  output_file.cpp
   request_bodies.cpp
   svg_plot.cpp
 )

@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "client/arguments.h"
-#include "client/output_file.h"
+#include "core/motion/atomic_file.h"
 
 namespace motionstyle {
 namespace {
@@ -100,7 +100,7 @@ JobOutcome run_job(const BatchJob& job, const fs::path& output, const nlohmann::
     outcome.error = reply.server + " answered without a motion";
     return outcome;
   }
-  if (Status s = write_file_atomically(output.string(), answer["motion"]["bvh"].get<std::string>()); !s.ok()) {
+  if (Status s = write_file_atomically(output.string(), answer["motion"]["bvh"].get<std::string>(), true); !s.ok()) {
     outcome.error = s.message();
     return outcome;
   }
@@ -234,7 +234,7 @@ int run_batch(const std::vector<std::string>& args) {
   const std::string text = summary.to_json(options).dump(2) + "\n";
   std::cout << text;
   if (a.has("--summary")) {
-    if (Status s = write_file_atomically(a.get("--summary"), text); !s.ok()) std::cerr << "motionstyle batch: " << s.message() << "\n";
+    if (Status s = write_file_atomically(a.get("--summary"), text, true); !s.ok()) std::cerr << "motionstyle batch: " << s.message() << "\n";
   }
   return summary.count("failed") > 0 ? 1 : 0;
 }

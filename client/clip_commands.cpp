@@ -8,7 +8,7 @@
 
 #include "client/arguments.h"
 #include "client/joint_map.h"
-#include "client/output_file.h"
+#include "core/motion/atomic_file.h"
 #include "client/request_bodies.h"
 #include "client/server_pool.h"
 #include "core/motion/bvh.h"
@@ -125,7 +125,7 @@ ContactLabels contacts_from_json(const json& value) {
 // Writes one result and says what it holds.
 int write_result(const std::string& command, const std::string& path, const std::string& bvh, const ContactLabels& contacts,
                  int frames, double fps) {
-  if (Status s = write_file_atomically(path, bvh); !s.ok()) return fail(command, s.message());
+  if (Status s = write_file_atomically(path, bvh, true); !s.ok()) return fail(command, s.message());
   int steps[2] = {0, 0};
   for (size_t f = 1; f < contacts.size(); ++f)
     for (int foot = 0; foot < 2; ++foot) steps[foot] += contacts[f][foot] && !contacts[f - 1][foot];

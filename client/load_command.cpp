@@ -8,7 +8,7 @@
 
 #include "client/arguments.h"
 #include "client/load_generator.h"
-#include "client/output_file.h"
+#include "core/motion/atomic_file.h"
 #include "client/request_bodies.h"
 #include "client/server_pool.h"
 
@@ -154,7 +154,7 @@ int run_load(const std::vector<std::string>& args) {
     all_failed &= report.ok == 0;
   }
   if (a.has("--csv")) {
-    if (Status s = write_file_atomically(a.get("--csv"), csv); !s.ok()) return fail(s.message());
+    if (Status s = write_file_atomically(a.get("--csv"), csv, true); !s.ok()) return fail(s.message());
   }
   return all_failed ? 1 : 0;
 }

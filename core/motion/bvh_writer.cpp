@@ -1,8 +1,8 @@
 #include <charconv>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 
+#include "core/motion/atomic_file.h"
 #include "core/motion/bvh.h"
 
 namespace motionstyle {
@@ -71,20 +71,6 @@ std::string format_bvh(const Clip& clip) {
   return out;
 }
 
-Status write_bvh_file(const std::string& path, const Clip& clip) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) return Status::Error("cannot write " + temporary);
-    const std::string text = format_bvh(clip);
-    file.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (!file) return Status::Error("cannot write " + temporary);
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return Status::Error("cannot rename " + temporary + " to " + path);
-  }
-  return Status::Ok();
-}
+Status write_bvh_file(const std::string& path, const Clip& clip) { return write_file_atomically(path, format_bvh(clip)); }
 
 }  // namespace motionstyle

@@ -1,4 +1,4 @@
-#include "client/output_file.h"
+#include "core/motion/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -12,12 +12,12 @@ namespace {
 constexpr const char* kPartialMarker = ".partial-";
 }  // namespace
 
-Status write_file_atomically(const std::string& path, const std::string& text) {
+Status write_file_atomically(const std::string& path, const std::string& text, bool create_folders) {
   namespace fs = std::filesystem;
   static std::atomic<unsigned> counter{0};
   const fs::path final_path(path);
   std::error_code error;
-  if (final_path.has_parent_path()) fs::create_directories(final_path.parent_path(), error);
+  if (create_folders && final_path.has_parent_path()) fs::create_directories(final_path.parent_path(), error);
   if (error) return Status::Error(path + ": cannot create its folder: " + error.message());
   const fs::path temp = final_path.parent_path() / ("." + final_path.filename().string() + kPartialMarker +
                                                     std::to_string(getpid()) + "-" + std::to_string(counter++));

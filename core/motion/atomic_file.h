@@ -8,8 +8,9 @@
 
 namespace motionstyle {
 
-// Creates the parent folders; on failure the final path is untouched.
-Status write_file_atomically(const std::string& path, const std::string& text);
+// On failure the final path is untouched. `create_folders`: make the missing parent folders
+// first (a batch's output tree), rather than fail.
+Status write_file_atomically(const std::string& path, const std::string& text, bool create_folders = false);
 
 // True for the temporary files write_file_atomically() leaves behind when it is killed.
 bool is_partial_output(const std::string& file_name);
