@@ -137,16 +137,17 @@ nlohmann::json BatchSummary::to_json(const BatchOptions& options) const {
 BatchSummary run_batch_jobs(const std::vector<BatchJob>& jobs, const BatchOptions& options) {
   const Clock::time_point start = Clock::now();
   BatchSummary summary;
-  std::vector<const BatchJob*> pending;
+  // Each job still to run, with its place in summary.jobs (each worker writes only its own).
+  std::vector<std::pair<const BatchJob*, size_t>> pending;
   for (const BatchJob& job : jobs) {
     if (job.row < options.first_row || job.row > options.last_row) continue;
     const fs::path output = fs::path(options.out_dir) / job.output;
     std::error_code error;
-    summary.jobs.push_back({job.row, job.output, "skipped", "", 0, 0});
-    if (fs::is_regular_file(output, error)) continue;
+    const bool finished = fs::is_regular_file(output, error);
+    summary.jobs.push_back({job.row, job.output, finished ? "skipped" : "pending", "", 0, 0});
+    if (finished) continue;
     remove_partial_files(output);
-    summary.jobs.back().state = "pending";
-    pending.push_back(&job);
+    pending.emplace_back(&job, summary.jobs.size() - 1);
   }
   Progress progress(options.progress, static_cast<int>(summary.jobs.size()));
   for (const JobOutcome& j : summary.jobs) {
@@ -154,16 +155,11 @@ BatchSummary run_batch_jobs(const std::vector<BatchJob>& jobs, const BatchOption
   }
   ServerPool pool(options.servers, options.api_key, options.timeout_seconds, options.retry);
   std::atomic<size_t> next{0};
-  std::mutex mutex;
   auto worker = [&] {
     for (size_t i = next++; i < pending.size(); i = next++) {
-      const BatchJob& job = *pending[i];
-      JobOutcome outcome = run_job(job, fs::path(options.out_dir) / job.output, options.joint_map, pool);
-      progress.finished(outcome);
-      std::lock_guard<std::mutex> lock(mutex);
-      for (JobOutcome& j : summary.jobs) {
-        if (j.row == job.row) j = outcome;
-      }
+      const auto& [job, slot] = pending[i];
+      summary.jobs[slot] = run_job(*job, fs::path(options.out_dir) / job->output, options.joint_map, pool);
+      progress.finished(summary.jobs[slot]);
     }
   };
   std::vector<std::thread> threads;
