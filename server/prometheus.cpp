@@ -1,5 +1,7 @@
 #include "server/prometheus.h"
 
+#include <tuple>
+
 #include <cstdio>
 
 namespace motionstyle::server {
@@ -83,34 +85,30 @@ void MetricsRegistry::record_batch(int windows, int requests) {
 std::string MetricsRegistry::render() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::string out;
-  out += "# HELP motionstyle_requests_total Requests answered, by endpoint and HTTP status.\n";
-  out += "# TYPE motionstyle_requests_total counter\n";
+  // Each family: its HELP and TYPE lines, then its samples.
+  const auto family = [&out](const char* name, const char* type, const char* help) {
+    out += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n";
+  };
+  family("motionstyle_requests_total", "counter", "Requests answered, by endpoint and HTTP status.");
   for (const auto& [key, count] : requests_) {
     out += "motionstyle_requests_total{endpoint=\"" + escape(key.first) + "\",code=\"" + std::to_string(key.second) +
            "\"} " + std::to_string(count) + "\n";
   }
-  out += "# HELP motionstyle_request_duration_seconds Time from request to response, by endpoint.\n";
-  out += "# TYPE motionstyle_request_duration_seconds histogram\n";
+  family("motionstyle_request_duration_seconds", "histogram", "Time from request to response, by endpoint.");
   for (const auto& [endpoint, h] : request_seconds_) {
     h.render("motionstyle_request_duration_seconds", "endpoint=\"" + escape(endpoint) + "\"", &out);
   }
-  out += "# HELP motionstyle_queue_duration_seconds Time a job waited for a worker.\n";
-  out += "# TYPE motionstyle_queue_duration_seconds histogram\n";
-  queue_seconds_.render("motionstyle_queue_duration_seconds", "", &out);
-  out += "# HELP motionstyle_compute_duration_seconds Time a batch computed.\n";
-  out += "# TYPE motionstyle_compute_duration_seconds histogram\n";
-  compute_seconds_.render("motionstyle_compute_duration_seconds", "", &out);
-  out += "# HELP motionstyle_batch_size Windows per forward pass.\n";
-  out += "# TYPE motionstyle_batch_size histogram\n";
-  batch_windows_.render("motionstyle_batch_size", "", &out);
-  out += "# HELP motionstyle_batch_requests Requests per forward pass.\n";
-  out += "# TYPE motionstyle_batch_requests histogram\n";
-  batch_requests_.render("motionstyle_batch_requests", "", &out);
-  out += "# HELP motionstyle_queue_depth Jobs waiting for a worker.\n";
-  out += "# TYPE motionstyle_queue_depth gauge\n";
+  for (const auto& [name, help, histogram] :
+       {std::tuple{"motionstyle_queue_duration_seconds", "Time a job waited for a worker.", &queue_seconds_},
+        std::tuple{"motionstyle_compute_duration_seconds", "Time a batch computed.", &compute_seconds_},
+        std::tuple{"motionstyle_batch_size", "Windows per forward pass.", &batch_windows_},
+        std::tuple{"motionstyle_batch_requests", "Requests per forward pass.", &batch_requests_}}) {
+    family(name, "histogram", help);
+    histogram->render(name, "", &out);
+  }
+  family("motionstyle_queue_depth", "gauge", "Jobs waiting for a worker.");
   out += "motionstyle_queue_depth " + std::to_string(queue_depth_ ? queue_depth_() : 0) + "\n";
-  out += "# HELP motionstyle_model_info The loaded model.\n";
-  out += "# TYPE motionstyle_model_info gauge\n";
+  family("motionstyle_model_info", "gauge", "The loaded model.");
   std::string labels;
   for (const auto& [k, v] : model_info_) labels += (labels.empty() ? "" : ",") + k + "=\"" + escape(v) + "\"";
   out += "motionstyle_model_info{" + labels + "} 1\n";
