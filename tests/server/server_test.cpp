@@ -261,16 +261,23 @@ TEST(ServerLimits, TooLargeBodiesGet413AndMissingKeys401) {
   EXPECT_EQ(server.stop(), 0);
 }
 
-TEST(ServerLimits, AFullQueueGets503AndAnExpiredDeadline504) {
-  ServerProcess server({"--workers", "1", "--max-queue", "1", "--max-batch", "1", "--max-delay-ms", "0"});
-  const json body = {{"content", {{"bvh", read_text(sample_path("dataset-2_walk_elderly_002"))}}}, {"style", {{"name", "elderly"}}}};
+// `count` POSTs of `body` at once, each on its own connection; their HTTP statuses (-1: no answer).
+std::vector<std::future<int>> post_concurrently(const ServerProcess& server, const std::string& path, const json& body,
+                                                int count) {
   std::vector<std::future<int>> statuses;
-  for (int i = 0; i < 8; ++i) {
-    statuses.push_back(std::async(std::launch::async, [&] {
-      auto r = server.client()->Post("/transfer", body.dump(), "application/json");
+  for (int i = 0; i < count; ++i) {
+    statuses.push_back(std::async(std::launch::async, [&server, path, text = body.dump()] {
+      auto r = server.client()->Post(path.c_str(), text, "application/json");
       return r ? r->status : -1;
     }));
   }
+  return statuses;
+}
+
+TEST(ServerLimits, AFullQueueGets503AndAnExpiredDeadline504) {
+  ServerProcess server({"--workers", "1", "--max-queue", "1", "--max-batch", "1", "--max-delay-ms", "0"});
+  const json body = {{"content", {{"bvh", read_text(sample_path("dataset-2_walk_elderly_002"))}}}, {"style", {{"name", "elderly"}}}};
+  std::vector<std::future<int>> statuses = post_concurrently(server, "/transfer", body, 8);
   int overloaded = 0, done = 0;
   for (auto& s : statuses) {
     const int status = s.get();
@@ -334,13 +341,7 @@ TEST(ServerLimits, ARequestWhoseClientHungUpIsDroppedBeforeCompute) {
 TEST(ServerLimits, SigtermFinishesWhatWasAcceptedAndExitsZero) {
   ServerProcess server({"--workers", "1", "--max-batch", "4"});
   const json body = {{"content", {{"bvh", read_text(sample_path("dataset-2_walk_elderly_002"))}}}, {"style", {{"name", "elderly"}}}};
-  std::vector<std::future<int>> statuses;
-  for (int i = 0; i < 6; ++i) {
-    statuses.push_back(std::async(std::launch::async, [&] {
-      auto r = server.client()->Post("/transfer", body.dump(), "application/json");
-      return r ? r->status : -1;
-    }));
-  }
+  std::vector<std::future<int>> statuses = post_concurrently(server, "/transfer", body, 6);
   std::this_thread::sleep_for(std::chrono::milliseconds(150));  // All six are in by now.
   EXPECT_EQ(server.stop(), 0);
   for (auto& s : statuses) EXPECT_EQ(s.get(), 200);  // None accepted was dropped.
