@@ -1,46 +1,45 @@
 #include "server/connection_probe.h"
 
+#include <arpa/inet.h>
 #include <dirent.h>
 #include <netdb.h>
 #include <poll.h>
 #include <sys/socket.h>
-#include <sys/stat.h>
 
 #include <cstdlib>
 
 namespace motionstyle::server {
 namespace {
 
-// The numeric host and the port of a socket address, as httplib writes them.
-bool address_of(const sockaddr_storage& address, socklen_t length, std::string* host, int* port) {
-  char host_text[NI_MAXHOST], port_text[NI_MAXSERV];
-  if (getnameinfo(reinterpret_cast<const sockaddr*>(&address), length, host_text, sizeof host_text, port_text,
-                  sizeof port_text, NI_NUMERICHOST | NI_NUMERICSERV) != 0) {
-    return false;
-  }
-  *host = host_text;
-  *port = std::atoi(port_text);
-  return true;
+int port_of(const sockaddr_storage& address) {
+  if (address.ss_family == AF_INET) return ntohs(reinterpret_cast<const sockaddr_in&>(address).sin_port);
+  if (address.ss_family == AF_INET6) return ntohs(reinterpret_cast<const sockaddr_in6&>(address).sin6_port);
+  return -1;
 }
 
+// The numeric host of a socket address, as httplib writes it.
+std::string host_of(const sockaddr_storage& address, socklen_t length) {
+  char host[NI_MAXHOST];
+  if (getnameinfo(reinterpret_cast<const sockaddr*>(&address), length, host, sizeof host, nullptr, 0, NI_NUMERICHOST) != 0) {
+    return "";
+  }
+  return host;
+}
+
+// Ports are compared first, straight from the addresses: the name lookup only runs for the one
+// candidate, since this runs on a worker right before compute.
 int find_connection(int local_port, const std::string& remote_addr, int remote_port) {
   DIR* fds = opendir("/proc/self/fd");
   if (!fds) return -1;
   int found = -1;
   while (dirent* entry = readdir(fds)) {
+    if (entry->d_name[0] == '.') continue;
     const int fd = std::atoi(entry->d_name);
-    struct stat info;
-    if (entry->d_name[0] == '.' || fstat(fd, &info) != 0 || !S_ISSOCK(info.st_mode)) continue;
-    sockaddr_storage local{}, peer{};
-    socklen_t local_length = sizeof local, peer_length = sizeof peer;
-    if (getsockname(fd, reinterpret_cast<sockaddr*>(&local), &local_length) != 0 ||
-        getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &peer_length) != 0) {
-      continue;
-    }
-    std::string local_host, peer_host;
-    int local_p = 0, peer_p = 0;
-    if (address_of(local, local_length, &local_host, &local_p) && address_of(peer, peer_length, &peer_host, &peer_p) &&
-        local_p == local_port && peer_p == remote_port && peer_host == remote_addr) {
+    sockaddr_storage peer{}, local{};
+    socklen_t peer_length = sizeof peer, local_length = sizeof local;
+    if (getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &peer_length) != 0 || port_of(peer) != remote_port) continue;
+    if (getsockname(fd, reinterpret_cast<sockaddr*>(&local), &local_length) != 0 || port_of(local) != local_port) continue;
+    if (host_of(peer, peer_length) == remote_addr) {
       found = fd;
       break;
     }
