@@ -76,7 +76,8 @@ void closed_loop(const LoadTarget& target, const LoadStep& step, Clock::time_poi
   for (std::thread& t : threads) t.join();
 }
 
-// The intended send times of an open-loop step, from its start, within its bounds.
+}  // namespace
+
 std::vector<double> arrival_times(const LoadStep& step) {
   std::vector<double> times;
   std::mt19937_64 rng(step.seed);
@@ -89,6 +90,8 @@ std::vector<double> arrival_times(const LoadStep& step) {
   }
   return times;
 }
+
+namespace {
 
 void open_loop(const LoadTarget& target, const LoadStep& step, Clock::time_point start, const std::vector<double>& times,
                Samples* samples) {

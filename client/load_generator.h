@@ -57,6 +57,10 @@ struct StepReport {
 
 StepReport run_load_step(const LoadTarget& target, const LoadStep& step);
 
+// An open-loop step's intended send times, in seconds from its start, within its bounds:
+// every 1/rate, or exponential gaps of mean 1/rate from `seed`.
+std::vector<double> arrival_times(const LoadStep& step);
+
 // The nearest-rank percentile `p` (0..100) of `values`, sorted in place; 0 when empty.
 double percentile(std::vector<double>& values, double p);
 

@@ -124,6 +124,31 @@ TEST(Load, PoissonArrivalsAverageTheirRate) {
   EXPECT_NEAR(r.offered_rate, r.sent / 1.0, 1e-9);
 }
 
+TEST(Load, ConstantArrivalsAreEvenlySpacedAndPoissonOnesExponential) {
+  LoadStep step;
+  step.rate = 50;
+  step.max_seconds = 1000;  // The request count bounds both.
+  step.max_requests = 2000;
+  const std::vector<double> even = arrival_times(step);
+  ASSERT_EQ(even.size(), 2000u);
+  for (size_t i = 1; i < even.size(); ++i) ASSERT_NEAR(even[i] - even[i - 1], 0.02, 1e-12);
+  step.arrival = Arrival::kPoisson;
+  const std::vector<double> poisson = arrival_times(step);
+  ASSERT_EQ(poisson.size(), 2000u);
+  double sum = 0, squares = 0;
+  for (size_t i = 1; i < poisson.size(); ++i) {
+    const double gap = poisson[i] - poisson[i - 1];
+    sum += gap;
+    squares += gap * gap;
+  }
+  const double n = static_cast<double>(poisson.size() - 1), mean = sum / n;
+  EXPECT_NEAR(mean, 0.02, 0.002);
+  // An exponential's standard deviation equals its mean.
+  EXPECT_NEAR(std::sqrt(squares / n - mean * mean) / mean, 1.0, 0.1);
+  step.seed = 2;
+  EXPECT_NE(arrival_times(step), poisson);
+}
+
 TEST(Load, ErrorsAreCountedByStatusAndKeptOutOfTheLatency) {
   DelayServer server(4);
   LoadStep step;
