@@ -8,6 +8,8 @@
 #include <map>
 #include <set>
 
+#include "core/motion/text_file.h"
+
 namespace motionstyle {
 namespace {
 

@@ -11,7 +11,8 @@
 #include <thread>
 
 #include "client/arguments.h"
-#include "core/motion/atomic_file.h"
+#include "client/joint_map.h"
+#include "core/motion/text_file.h"
 
 namespace motionstyle {
 namespace {

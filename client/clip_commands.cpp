@@ -8,10 +8,10 @@
 
 #include "client/arguments.h"
 #include "client/joint_map.h"
-#include "core/motion/atomic_file.h"
 #include "client/request_bodies.h"
 #include "client/server_pool.h"
 #include "core/motion/bvh.h"
+#include "core/motion/text_file.h"
 #include "core/nn/threads.h"
 #include "core/stylize/quality_report.h"
 #include "core/stylize/stylizer.h"

@@ -8,9 +8,9 @@
 
 #include "client/arguments.h"
 #include "client/load_generator.h"
-#include "core/motion/atomic_file.h"
 #include "client/request_bodies.h"
 #include "client/server_pool.h"
+#include "core/motion/text_file.h"
 
 namespace motionstyle {
 namespace {

@@ -1,28 +1,10 @@
 #include "client/request_bodies.h"
 
-#include <fstream>
-#include <sstream>
+#include "core/motion/text_file.h"
 
 namespace motionstyle {
 
 using nlohmann::json;
-
-Result<std::string> read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Error(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-Result<json> read_joint_map_json(const std::string& path) {
-  if (path.empty()) return json(nullptr);
-  auto text = read_text_file(path);
-  if (!text.ok()) return text.status();
-  json map = json::parse(text.value(), nullptr, false);
-  if (!map.is_object()) return Status::Error(path + ": a joint map is one JSON object of joint names");
-  return map;
-}
 
 Result<json> motion_body(const std::string& path, const json& joint_map) {
   auto text = read_text_file(path);

@@ -29,10 +29,4 @@ Result<nlohmann::json> motion_body(const std::string& path, const nlohmann::json
 
 Result<nlohmann::json> transfer_body(const TransferSpec& spec, const nlohmann::json& joint_map);
 
-// The text of a file, or why it cannot be read.
-Result<std::string> read_text_file(const std::string& path);
-
-// A joint-map file's JSON object (model joint name -> the rig's), or null when `path` is empty.
-Result<nlohmann::json> read_joint_map_json(const std::string& path);
-
 }  // namespace motionstyle

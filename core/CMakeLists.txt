@@ -2,7 +2,7 @@
 # motionstyle_core (adds the networks and training, on libtorch). Arrows point one way.
 add_library(motionstyle_motion
   motion/analysis.cpp
-  motion/atomic_file.cpp
+  motion/text_file.cpp
   motion/body_joints.cpp
   motion/bvh_reader.cpp
   motion/bvh_writer.cpp

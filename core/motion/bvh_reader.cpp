@@ -2,10 +2,10 @@
 // BVH stores one frame per line and errors should point at the frame's line.
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <string>
 
 #include "core/motion/bvh.h"
+#include "core/motion/text_file.h"
 
 namespace motionstyle {
 namespace {
@@ -298,13 +298,9 @@ Result<Clip> parse_bvh(std::string_view text, const BvhLimits& limits) {
 }
 
 Result<Clip> read_bvh_file(const std::string& path, const BvhLimits& limits) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return Status::Error("cannot open " + path);
-  file.seekg(0, std::ios::end);
-  std::string text(static_cast<size_t>(file.tellg()), '\0');
-  file.seekg(0);
-  file.read(text.data(), static_cast<std::streamsize>(text.size()));
-  auto clip = parse_bvh(text, limits);
+  auto text = read_text_file(path);
+  if (!text.ok()) return text.status();
+  auto clip = parse_bvh(text.value(), limits);
   if (!clip.ok()) return Status::Error(path + ": " + clip.message());
   return clip;
 }

@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <functional>
 
-#include "core/motion/atomic_file.h"
+#include "core/motion/text_file.h"
 #include "core/motion/bvh.h"
 
 namespace motionstyle {

@@ -1,4 +1,4 @@
-#include "core/motion/atomic_file.h"
+#include "core/motion/text_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -6,11 +6,22 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 namespace motionstyle {
 namespace {
 constexpr const char* kPartialMarker = ".partial-";
 }  // namespace
+
+Result<std::string> read_text_file(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return Status::Error("cannot open " + path);
+  file.seekg(0, std::ios::end);
+  std::string text(static_cast<size_t>(file.tellg()), '\0');
+  file.seekg(0);
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  return text;
+}
 
 Status write_file_atomically(const std::string& path, const std::string& text, bool create_folders) {
   namespace fs = std::filesystem;
