@@ -12,6 +12,7 @@ add_library(motionstyle_motion
   motion/features.cpp
   motion/kinematics.cpp
   motion/local_frame.cpp
+  motion/message_text.cpp
   motion/mirror.cpp
   motion/resample.cpp
   motion/rotation.cpp

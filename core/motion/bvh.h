@@ -9,6 +9,11 @@
 
 namespace motionstyle {
 
+// The largest magnitude of any number in a motion (offsets in cm, channels in cm or degrees):
+// a kilometre or a million degrees is no pose, and such values overflow the kinematics. The
+// BVH reader and the JSON-array form both refuse what lies beyond.
+constexpr double kBvhMaxMagnitude = 1e6;
+
 // Limits that keep a hostile or broken file from exhausting memory.
 struct BvhLimits {
   int max_joints = 1024;            // More is not a character.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/motion/bvh.h"
+#include "core/motion/message_text.h"
 #include "core/motion/text_file.h"
 
 namespace motionstyle {
@@ -62,7 +63,6 @@ class Cursor {
   int token_line_ = 1;
 };
 
-constexpr double kMaxMagnitude = 1e6;
 
 Status error_at(int line, const std::string& reason) {
   return Status::Error("line " + std::to_string(line) + ": " + reason);
@@ -70,8 +70,7 @@ Status error_at(int line, const std::string& reason) {
 
 std::string quoted(std::string_view token) {
   if (token.empty()) return "the end of the file";
-  std::string shown(token.substr(0, 40));
-  return "'" + shown + (token.size() > 40 ? "...'" : "'");
+  return "'" + quoted_prefix(token) + "'";
 }
 
 // Parses a whole token as a finite number.
@@ -85,7 +84,7 @@ Status parse_number(std::string_view token, int line, double* out) {
   }
   if (!std::isfinite(*out)) return error_at(line, quoted(token) + " is not a finite number");
   // A kilometre or a million degrees is no pose; such values would overflow kinematics.
-  if (std::fabs(*out) > kMaxMagnitude) return error_at(line, quoted(token) + " is out of range");
+  if (std::fabs(*out) > kBvhMaxMagnitude) return error_at(line, quoted(token) + " is out of range");
   return Status::Ok();
 }
 

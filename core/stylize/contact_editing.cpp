@@ -5,15 +5,16 @@
 // latent so that the legs follow the new timing.
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/motion/resample.h"
 #include "core/nn/hip_path.h"
+#include "core/stylize/limits.h"
 #include "core/stylize/stylizer_impl.h"
 
 namespace motionstyle {
 namespace {
 
-constexpr int kMaxIterations = 5000;
 constexpr double kLearningRate = 0.05;  // Adam, on the normalised hip velocity.
 constexpr int kSwingFrames = 10;       // A footstep's swing before it lands: about 1/3 s.
 constexpr int kControlSpacing = 4;      // Frames between the control points of the change to h.
@@ -22,8 +23,9 @@ Result<ContactLabels> requested_contacts(const ContactEditRequest& request, cons
   const int frames = request.motion.clip.frames;
   if (request.contacts) {
     if (static_cast<int>(request.contacts->size()) != frames) {
-      return Status::Error("contacts: " + std::to_string(request.contacts->size()) + " frames given for a motion of " +
-                           std::to_string(frames));
+      return Status::Error(ErrorCode::kInvalidArgument, "contacts",
+                           "contacts: " + std::to_string(request.contacts->size()) + " frames given for a motion of " +
+                               std::to_string(frames));
     }
     return *request.contacts;
   }
@@ -32,14 +34,19 @@ Result<ContactLabels> requested_contacts(const ContactEditRequest& request, cons
     for (auto& c : swapped) std::swap(c[0], c[1]);
     return swapped;
   }
-  if (request.footsteps.empty()) return Status::Error("give contacts, footsteps or swap_legs");
+  if (request.footsteps.empty()) {
+    return Status::Error(ErrorCode::kInvalidArgument, "contacts", "give contacts, footsteps or swap_legs");
+  }
   ContactLabels wanted = own;
   for (size_t i = 0; i < request.footsteps.size(); ++i) {
     const Footstep& step = request.footsteps[i];
-    const std::string where = "footsteps[" + std::to_string(i) + "]: ";
-    if (step.foot != 0 && step.foot != 1) return Status::Error(where + "foot must be left or right");
+    const std::string field = "footsteps[" + std::to_string(i) + "]";
+    if (step.foot != 0 && step.foot != 1) {
+      return Status::Error(ErrorCode::kInvalidArgument, field + ".foot", field + ": foot must be left or right");
+    }
     if (step.start < 0 || step.end < step.start || step.end >= frames) {
-      return Status::Error(where + "start and end must satisfy 0 <= start <= end < " + std::to_string(frames));
+      return Status::Error(ErrorCode::kInvalidArgument, field,
+                           field + ": start and end must satisfy 0 <= start <= end < " + std::to_string(frames));
     }
     // A step: the foot swings in for the frames before it lands, then stays planted.
     for (int f = std::max(0, step.start - kSwingFrames); f < step.start; ++f) wanted[f][step.foot] = 0;
@@ -115,14 +122,20 @@ double agreement(const ContactLabels& a, const ContactLabels& b) {
 }  // namespace
 
 Result<ContactEditResult> Stylizer::edit_contacts(const ContactEditRequest& request) const {
-  if (request.iterations < 0 || request.iterations > kMaxIterations) {
-    return Status::Error("iterations must lie in [0, " + std::to_string(kMaxIterations) + "]");
+  if (request.iterations < 0 || request.iterations > limits::kMaxEditIterations) {
+    return Status::Error(ErrorCode::kInvalidArgument, "iterations",
+                         "'iterations' must lie in [0, " + std::to_string(limits::kMaxEditIterations) + "]");
   }
-  if (!(request.lambda >= 0 && request.lambda < 1e6) || !(request.sigma >= 0 && request.sigma < 1e6)) {
-    return Status::Error("lambda and sigma must be non-negative numbers");
+  const std::pair<const char*, double> weights[] = {{"lambda", request.lambda}, {"sigma", request.sigma}};
+  for (const auto& [name, value] : weights) {
+    if (!(value >= 0 && value <= limits::kMaxEditWeight)) {
+      std::ostringstream m;
+      m << "'" << name << "' must lie in [0, " << limits::kMaxEditWeight << "]";
+      return Status::Error(ErrorCode::kInvalidArgument, name, m.str());
+    }
   }
   auto prepared = impl_->prepare(request.motion);
-  if (!prepared.ok()) return Status::Error("motion: " + prepared.message());
+  if (!prepared.ok()) return prepared.status().about("motion");
   const PreparedMotion& motion = *prepared.value();
   auto own = detect_clip_contacts(request.motion.clip, request.motion.names, motion.position_scale);
   if (!own.ok()) return own.status();

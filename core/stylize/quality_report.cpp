@@ -12,14 +12,14 @@ namespace motionstyle {
 Result<nlohmann::json> quality_report(const Stylizer& stylizer, const MotionInput& motion,
                                       const std::optional<MotionInput>& reference, const std::string& expected_style) {
   auto a = analyse_clip(motion.clip, motion.names);
-  if (!a.ok()) return Status::Error("motion: " + a.message());
+  if (!a.ok()) return a.status().about("motion");
   // Against the reference's contacts when there is one, else against f_delta(h) (the paper's *).
   auto own = stylizer.contacts(motion);
   auto truth = reference ? stylizer.contacts(*reference) : stylizer.hip_contacts(motion);
-  if (!own.ok()) return Status::Error("motion: " + own.message());
-  if (!truth.ok()) return Status::Error((reference ? "reference: " : "motion: ") + truth.message());
+  if (!own.ok()) return own.status().about("motion");
+  if (!truth.ok()) return truth.status().about(reference ? "reference" : "motion");
   if (truth.value().size() != own.value().size()) {
-    return Status::Error("reference: it must have as many frames as the motion");
+    return Status::Error(ErrorCode::kUnusableMotion, "reference", "reference: it must have as many frames as the motion");
   }
   nlohmann::json out;
   const ContactChangeCounts counts = count_contact_changes(own.value(), truth.value());
@@ -29,13 +29,13 @@ Result<nlohmann::json> quality_report(const Stylizer& stylizer, const MotionInpu
   out["foot_skating"] = foot_skating(foot_tracks_above_floor(foot_joints_from_poses(a.value().poses, a.value().body)));
   if (reference) {
     auto r = analyse_clip(reference->clip, reference->names);
-    if (!r.ok()) return Status::Error("reference: " + r.message());
+    if (!r.ok()) return r.status().about("reference");
     const TrajectoryError e = trajectory_error(a.value().root, r.value().root);
     out["trajectory_xz_cm"] = e.xz_cm;
     out["trajectory_angle"] = e.angle_rad;
   }
   auto scores = stylizer.classify_style(motion);
-  if (!scores.ok()) return Status::Error("motion: " + scores.message());
+  if (!scores.ok()) return scores.status().about("motion");
   nlohmann::json style = {{"predicted", scores.value().predicted}, {"scores", nlohmann::json::object()}};
   for (const auto& [label, p] : scores.value().scores) style["scores"][label] = p;
   if (!expected_style.empty()) style["matches"] = scores.value().predicted == expected_style;

@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "core/motion/bvh.h"
+#include "core/motion/message_text.h"
 #include "core/motion/resample.h"
+#include "core/stylize/limits.h"
 #include "core/stylize/stylizer_impl.h"
 
 namespace motionstyle {
@@ -28,17 +31,30 @@ torch::Tensor cyclic_rows(const torch::Tensor& rows, int64_t count) {
 }
 
 Status check_factors(const StyleFactors& f, double speed_scale) {
-  for (double v : {f.style, f.contact, f.trajectory}) {
-    if (!(v >= 0.0 && v <= 1.0)) return Status::Error("factors must lie in [0, 1]");
+  const std::pair<const char*, double> factors[] = {{"style", f.style}, {"contact", f.contact}, {"trajectory", f.trajectory}};
+  for (const auto& [name, v] : factors) {
+    if (!(v >= 0.0 && v <= 1.0)) {
+      return Status::Error(ErrorCode::kInvalidArgument, std::string("factors.") + name,
+                           std::string("'factors.") + name + "' must lie in [0, 1]");
+    }
   }
-  if (!(speed_scale > 0.0 && speed_scale <= 4.0)) return Status::Error("speed_scale must lie in (0, 4]");
+  if (!(speed_scale >= limits::kMinSpeedScale && speed_scale <= limits::kMaxSpeedScale)) {
+    std::ostringstream m;
+    m << "'speed_scale' must lie in [" << limits::kMinSpeedScale << ", " << limits::kMaxSpeedScale << "]";
+    return Status::Error(ErrorCode::kInvalidArgument, "speed_scale", m.str());
+  }
   return Status::Ok();
+}
+
+Status unknown_style(const std::string& name, const std::string& field) {
+  return Status::Error(ErrorCode::kUnknownStyle, field, "unknown style name '" + quoted_prefix(name) + "' (GET /styles lists them)");
 }
 
 Status check_hip_source(const PreparedMotion& motion, const PreparedMotion& hip_from) {
   if (hip_from.frames() < motion.frames()) {
-    return Status::Error("hip_from is shorter than the motion (" + std::to_string(hip_from.frames()) + " against " +
-                         std::to_string(motion.frames()) + " frames at 30 fps)");
+    return Status::Error(ErrorCode::kUnusableMotion, "hip_from",
+                         "hip_from is shorter than the motion (" + std::to_string(hip_from.frames()) + " against " +
+                             std::to_string(motion.frames()) + " frames at 30 fps)");
   }
   return Status::Ok();
 }
@@ -175,7 +191,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
     std::shared_ptr<const PreparedMotion> content, style, trajectory, hip_from;
     const NamedStyle* named = nullptr;
   };
-  std::vector<Result<StylizedMotion>> results(requests.size(), Status::Error("not run"));
+  std::vector<Result<StylizedMotion>> results(requests.size(), Status::Error(ErrorCode::kInternal, "", "not run"));
   std::vector<Prepared> prepared(requests.size());
   std::vector<size_t> runnable;
   for (size_t i = 0; i < requests.size(); ++i) {
@@ -185,7 +201,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
                           std::shared_ptr<const PreparedMotion>* out) {
       auto motion = impl_->prepare(input);
       if (!motion.ok()) {
-        results[i] = Status::Error(what + ": " + motion.message());
+        results[i] = motion.status().about(what);
         return false;
       }
       *out = motion.value();
@@ -201,7 +217,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
     } else {
       auto it = impl_->styles.find(r.style.name);
       if (it == impl_->styles.end()) {
-        results[i] = Status::Error("unknown style name '" + r.style.name + "'");
+        results[i] = unknown_style(r.style.name, "style.name");
         continue;
       }
       p.named = &it->second;
@@ -254,22 +270,27 @@ Result<StylizedMotion> Stylizer::transfer(const TransferRequest& request) const 
 }
 
 Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateRequest& request) const {
-  if (request.steps.empty()) return Status::Error("steps: at least one step is needed");
-  for (const StyleFactors& f : request.steps) {
-    if (Status s = check_factors(f, request.speed_scale); !s.ok()) return Status::Error("steps: " + s.message());
+  if (request.steps.empty() || static_cast<int>(request.steps.size()) > limits::kMaxInterpolationSteps) {
+    return Status::Error(ErrorCode::kInvalidArgument, "steps",
+                         "'steps' must hold 1 to " + std::to_string(limits::kMaxInterpolationSteps) + " factor sets");
+  }
+  for (size_t i = 0; i < request.steps.size(); ++i) {
+    if (Status s = check_factors(request.steps[i], request.speed_scale); !s.ok()) {
+      return s.field() == "speed_scale" ? s : s.about("steps[" + std::to_string(i) + "]");
+    }
   }
   torch::InferenceMode inference;
   auto content = impl_->prepare(request.content);
-  if (!content.ok()) return Status::Error("content: " + content.message());
+  if (!content.ok()) return content.status().about("content");
   std::shared_ptr<const PreparedMotion> target;
   const NamedStyle* named = nullptr;
   if (request.target.clip) {
     auto t = impl_->prepare(*request.target.clip);
-    if (!t.ok()) return Status::Error("target: " + t.message());
+    if (!t.ok()) return t.status().about("target");
     target = t.value();
   } else {
     auto it = impl_->styles.find(request.target.name);
-    if (it == impl_->styles.end()) return Status::Error("unknown style name '" + request.target.name + "'");
+    if (it == impl_->styles.end()) return unknown_style(request.target.name, "target.name");
     named = &it->second;
   }
   std::vector<const PreparedMotion*> motions{content.value().get()};
@@ -292,7 +313,7 @@ Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateReque
 
 std::vector<Result<StylizedMotion>> Stylizer::project(const std::vector<ProjectRequest>& requests) const {
   torch::InferenceMode inference;
-  std::vector<Result<StylizedMotion>> results(requests.size(), Status::Error("not run"));
+  std::vector<Result<StylizedMotion>> results(requests.size(), Status::Error(ErrorCode::kInternal, "", "not run"));
   std::vector<std::shared_ptr<const PreparedMotion>> motions(requests.size()), hips(requests.size());
   std::vector<const PreparedMotion*> runnable;
   std::vector<size_t> runnable_index;
@@ -303,14 +324,14 @@ std::vector<Result<StylizedMotion>> Stylizer::project(const std::vector<ProjectR
     }
     auto m = impl_->prepare(requests[i].motion);
     if (!m.ok()) {
-      results[i] = Status::Error("motion: " + m.message());
+      results[i] = m.status().about("motion");
       continue;
     }
     motions[i] = m.value();
     if (requests[i].hip_from) {
       auto h = impl_->prepare(*requests[i].hip_from);
       if (!h.ok()) {
-        results[i] = Status::Error("hip_from: " + h.message());
+        results[i] = h.status().about("hip_from");
         continue;
       }
       if (Status s = check_hip_source(*motions[i], *h.value()); !s.ok()) {

@@ -1,5 +1,7 @@
 #include "core/stylize/stylizer_impl.h"
 
+#include <cmath>
+
 namespace motionstyle {
 namespace {
 
@@ -124,6 +126,11 @@ GeneratedMotion Stylizer::Impl::blend(const WindowPlan& plan, const torch::Tenso
 Result<StylizedMotion> Stylizer::Impl::finish(const PreparedMotion& input, const GeneratedMotion& motion) const {
   StylizedMotion out;
   out.clip = reconstruct_clip(input.analysis, motion, input.names, input.position_scale);
+  // A clip within the input limits always decodes to finite values; should one ever not, the
+  // caller gets an error rather than a file full of NaN.
+  for (double v : out.clip.values) {
+    if (!std::isfinite(v)) return Status::Error(ErrorCode::kInternal, "", "the model produced non-finite values");
+  }
   auto contacts = detect_clip_contacts(out.clip, input.names, input.position_scale);
   if (!contacts.ok()) return contacts.status();
   out.contacts = std::move(contacts.value());
