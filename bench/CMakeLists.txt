@@ -16,6 +16,6 @@ target_compile_definitions(stylize_bench PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJE
 motionstyle_warnings(stylize_bench)
 
 add_executable(server_bench server_bench.cpp)
-target_link_libraries(server_bench PRIVATE motionstyle_server)
+target_link_libraries(server_bench PRIVATE motionstyle_server PkgConfig::HTTPLIB)
 target_compile_definitions(server_bench PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 motionstyle_warnings(server_bench)

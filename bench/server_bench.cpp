@@ -46,17 +46,17 @@ double percentile(std::vector<double> v, double p) {
 // A running service on 127.0.0.1:port.
 struct Running {
   Service service;
-  httplib::Server http;
+  std::unique_ptr<HttpServer> http;
   std::thread thread;
   int port = 0;
-  Running(std::shared_ptr<const Stylizer> stylizer, BatcherOptions options) : service(stylizer, options, {}) {
-    service.install(http);
-    port = http.bind_to_any_port("127.0.0.1");
-    thread = std::thread([this] { http.listen_after_bind(); });
+  Running(std::shared_ptr<const Stylizer> stylizer, BatcherOptions options)
+      : service(stylizer, options, {}), http(make_http_server(service)) {
+    port = http->bind("127.0.0.1", 0);
+    thread = std::thread([this] { http->run(); });
     service.set_ready(true);
   }
   ~Running() {
-    http.stop();
+    http->stop();
     thread.join();
     service.drain();
   }

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/motion/resample.h"
+
 namespace motionstyle::server {
 namespace {
 
 int model_frames(const Clip& clip) {
-  return static_cast<int>(std::floor(clip.frames * clip.frame_time * 30.0 + 1e-6));
+  return static_cast<int>(std::floor(clip.frames * clip.frame_time / kModelFrameTime + 1e-6));
 }
 
 double seconds_between(Clock::time_point a, Clock::time_point b) {

@@ -56,7 +56,9 @@ class Batcher {
   std::optional<std::future<JobOutcome<StylizedMotion>>> submit(ProjectRequest request, Clock::time_point deadline,
                                                                 ClientGone gone = {});
   // Work that is not batched with others (interpolation sweeps, contact editing, metrics) but
-  // still runs on the workers, so that the HTTP threads never compute.
+  // still runs on the workers, so that the HTTP threads never compute. The task must own all
+  // it reads and writes (capture by value, results in shared state): it may still be running
+  // after its caller has stopped waiting (deadline passed) and gone.
   std::optional<std::future<JobOutcome<bool>>> submit(std::function<void()> task, Clock::time_point deadline,
                                                       ClientGone gone = {});
 

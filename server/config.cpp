@@ -7,18 +7,25 @@
 #include <sstream>
 #include <thread>
 
+#include "core/stylize/limits.h"
+
 namespace motionstyle::server {
 
 const char* kServerUsage =
     "usage: motionstyle-server [--host 127.0.0.1] [--port 8080] [--models models/default] [--workers N]\n"
     "                          [--threads N] [--max-batch N] [--max-delay-ms MS] [--max-queue N]\n"
     "                          [--max-body-mb N] [--request-timeout-ms MS] [--api-key-file FILE]\n"
-    "                          [--http-threads N]\n"
+    "                          [--http-threads N] [--header-timeout-ms MS] [--body-timeout-ms MS]\n"
+    "                          [--max-connections N] [--cors-origins ORIGIN[,ORIGIN...] | '*']\n"
     "  Every flag can also be set as an environment variable: --max-batch is MOTIONSTYLE_MAX_BATCH.\n"
     "  MOTIONSTYLE_API_KEYS may hold comma-separated keys; --api-key-file one key per line.\n"
     "  Defaults: workers = cores, threads = 1 per worker, max-batch 16 windows, max-delay-ms 5,\n"
-    "  max-queue 64 requests, max-body-mb 64, request-timeout-ms 60000, http-threads 128 (one per\n"
-    "  open connection: kept-alive client connections hold one each while idle, up to 2 s).\n";
+    "  max-queue 64 requests, max-body-mb 64 (larger bodies: 413), request-timeout-ms 60000 (then\n"
+    "  504), http-threads 128 (requests handled at once; idle connections take none),\n"
+    "  header-timeout-ms 10000 and body-timeout-ms 60000 (to receive a request's headers, then its\n"
+    "  body; then 408), max-connections 4096 (open at once; beyond, 503). cors-origins: the\n"
+    "  browser origins (scheme://host[:port]) whose pages may call the API, or '*'; default none:\n"
+    "  a request with another Origin than the server's own gets 403.\n";
 
 namespace {
 
@@ -58,7 +65,8 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
   std::map<std::string, std::string> values;
   const std::vector<std::string> flags = {"--host", "--port", "--models", "--workers", "--threads", "--max-batch",
                                           "--max-delay-ms", "--max-queue", "--max-body-mb", "--request-timeout-ms",
-                                          "--api-key-file", "--http-threads"};
+                                          "--api-key-file", "--http-threads", "--header-timeout-ms",
+                                          "--body-timeout-ms", "--max-connections", "--cors-origins"};
   for (const std::string& flag : flags) {
     if (const char* v = std::getenv(environment_name(flag).c_str())) values[flag] = v;
   }
@@ -74,11 +82,14 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
       {"--port", {&c.port, 0, 65535}},
       {"--workers", {&c.batcher.workers, 1, 64}},
       {"--threads", {&c.intra_op_threads, 1, 64}},
-      {"--max-batch", {&c.batcher.max_batch, 1, 256}},
+      {"--max-batch", {&c.batcher.max_batch, 1, limits::kMaxBatchWindows}},
       {"--max-delay-ms", {&c.batcher.max_delay_ms, 0, 1000}},
       {"--max-queue", {&c.batcher.max_queue, 1, 100000}},
       {"--request-timeout-ms", {&c.service.request_timeout_ms, 1, 3600000}},
-      {"--http-threads", {&c.service.http_threads, 2, 4096}}};
+      {"--http-threads", {&c.service.http_threads, 2, 4096}},
+      {"--header-timeout-ms", {&c.service.header_timeout_ms, 100, 3600000}},
+      {"--body-timeout-ms", {&c.service.body_timeout_ms, 100, 3600000}},
+      {"--max-connections", {&c.service.max_connections, 1, 1000000}}};
   for (const auto& [flag, target] : integers) {
     if (!values.count(flag)) continue;
     auto v = to_int(flag, values[flag], std::get<1>(target), std::get<2>(target));
@@ -89,6 +100,11 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
     auto v = to_int("--max-body-mb", values["--max-body-mb"], 1, 4096);
     if (!v.ok()) return v.status();
     c.service.max_body_bytes = static_cast<size_t>(v.value()) << 20;
+  }
+  if (values.count("--cors-origins")) {
+    auto cors = CorsPolicy::Parse(values["--cors-origins"]);
+    if (!cors.ok()) return cors.status();
+    c.service.cors = cors.value();
   }
   if (values.count("--host")) c.host = values["--host"];
   if (values.count("--models")) c.models = values["--models"];

@@ -3,14 +3,16 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/motion/message_text.h"
+
 namespace motionstyle::server {
 
 std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 nlohmann::json parse_body(const std::string& body) {
   nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
-  if (j.is_discarded()) throw ApiError(400, "invalid_json", "the body is not valid JSON");
-  if (!j.is_object()) throw ApiError(400, "invalid_json", "the body must be a JSON object");
+  if (j.is_discarded()) throw ApiError(ErrorKind::kInvalidJson, "the body is not valid JSON");
+  if (!j.is_object()) throw ApiError(ErrorKind::kInvalidJson, "the body must be a JSON object");
   return j;
 }
 
@@ -19,7 +21,11 @@ void require_fields(const nlohmann::json& object, const std::string& path, std::
   for (const auto& [key, value] : object.items()) {
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
-    if (!known) throw bad_field(join(path, key), "unknown field '" + join(path, key) + "'");
+    if (!known) {
+      // The key is the client's: quote only its start, so the answer stays small.
+      const std::string field = join(path, quoted_prefix(key));
+      throw bad_field(field, "unknown field '" + field + "'");
+    }
   }
 }
 

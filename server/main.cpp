@@ -4,10 +4,13 @@
 #include <spdlog/spdlog.h>
 
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <atomic>
 #include <chrono>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -22,6 +25,15 @@ namespace {
 std::atomic<bool> stop_requested{false};
 
 void on_signal(int) { stop_requested = true; }
+
+// Each connection is a descriptor: allow as many as the hard limit does (often 1024 soft).
+void raise_open_file_limit() {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) == 0 && limit.rlim_cur < limit.rlim_max) {
+    limit.rlim_cur = limit.rlim_max;
+    setrlimit(RLIMIT_NOFILE, &limit);
+  }
+}
 
 }  // namespace
 
@@ -46,24 +58,25 @@ int main(int argc, char** argv) {
     std::cerr << "motionstyle-server: " << stylizer.message() << "\n";
     return 1;
   }
+  raise_open_file_limit();
   Service service(stylizer.value(), c.batcher, c.service);
-  httplib::Server http;
-  service.install(http);
-  const int port = c.port == 0 ? http.bind_to_any_port(c.host) : (http.bind_to_port(c.host, c.port) ? c.port : -1);
+  const std::unique_ptr<HttpServer> http = make_http_server(service);
+  const int port = http->bind(c.host, c.port);
   if (port < 0) {
-    std::cerr << "motionstyle-server: cannot listen on " << c.host << ":" << c.port << "\n";
+    std::cerr << "motionstyle-server: cannot listen on " << c.host << ":" << c.port << ": " << std::strerror(errno) << "\n";
     return 1;
   }
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
-  std::thread server([&] { http.listen_after_bind(); });
+  // Connections are accepted (and queue in the kernel's backlog) from here on, while warming up.
+  std::thread server([&] { http->run(); });
   // Ready only once a real request has gone through every network.
   const std::string warm_clip = (std::filesystem::path(c.models) / "styles" / (stylizer.value()->style_names().front() + ".bvh")).string();
   auto clip = read_bvh_file(warm_clip);
   const Status warm = clip.ok() ? service.warm_up(clip.value()) : clip.status();
   if (!warm.ok()) {
     std::cerr << "motionstyle-server: " << warm.message() << "\n";
-    http.stop();
+    http->stop();
     server.join();
     return 1;
   }
@@ -71,9 +84,9 @@ int main(int argc, char** argv) {
             << c.intra_op_threads << " threads, max batch " << c.batcher.max_batch << " windows)" << std::endl;
   spdlog::info("\"message\":\"ready\",\"port\":{}", port);
   while (!stop_requested) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  // Drain: no new work, finish what was accepted.
+  // Drain: no new connections; every request whose bytes have arrived is answered.
   service.set_ready(false);
-  http.stop();  // Closes the listener; in-flight handlers finish first.
+  http->stop();
   server.join();
   service.drain();
   spdlog::info("\"message\":\"stopped\"");

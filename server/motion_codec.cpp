@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "core/motion/bvh.h"
+#include "core/motion/message_text.h"
 #include "server/json_fields.h"
 
 namespace motionstyle::server {
@@ -11,11 +13,21 @@ namespace {
 
 using nlohmann::json;
 
-Vec3 read_vec3(const json& value, const std::string& field) {
-  if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() || !value[2].is_number()) {
-    throw bad_field(field, "'" + field + "' must be three numbers");
+// A number of a motion: finite and within the BVH reader's bounds, or 422 naming it.
+double motion_number(const json& value, const std::string& field) {
+  const double v = value.is_number() ? value.get<double>() : std::nan("");
+  if (!std::isfinite(v) || std::fabs(v) > kBvhMaxMagnitude) {
+    std::ostringstream m;
+    m << field << ": every value must be a finite number of magnitude at most " << kBvhMaxMagnitude;
+    throw unusable_motion(field, m.str());
   }
-  return {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
+  return v;
+}
+
+Vec3 read_vec3(const json& value, const std::string& field) {
+  if (!value.is_array() || value.size() != 3) throw bad_field(field, "'" + field + "' must be three numbers");
+  return {motion_number(value[0], field + "[0]"), motion_number(value[1], field + "[1]"),
+          motion_number(value[2], field + "[2]")};
 }
 
 // The skeleton of the array form: joints listed parent before child, depth first (as in BVH),
@@ -68,6 +80,7 @@ Clip read_arrays(const json& value, const std::string& field) {
     }
   }
   clip.skeleton = std::make_shared<const Skeleton>(std::move(skeleton).value());
+  if (!value.contains("frame_time")) throw bad_field(join(field, "frame_time"), "'" + join(field, "frame_time") + "' is required");
   clip.frame_time = number_field(value, field, "frame_time", 0, 1e-4, 10.0);
   const json& frames = value.value("frames", json());
   const std::string frames_field = join(field, "frames");
@@ -83,9 +96,8 @@ Clip read_arrays(const json& value, const std::string& field) {
       throw unusable_motion(at, at + ": " + std::to_string(frames[f].is_array() ? frames[f].size() : 0) + " values, the skeleton has " +
                                     std::to_string(clip.stride()) + " channels");
     }
-    for (const json& v : frames[f]) {
-      if (!v.is_number() || !std::isfinite(v.get<double>())) throw unusable_motion(at, at + ": every value must be a finite number");
-      clip.values.push_back(v.get<double>());
+    for (size_t i = 0; i < frames[f].size(); ++i) {
+      clip.values.push_back(motion_number(frames[f][i], at + "[" + std::to_string(i) + "]"));
     }
   }
   return clip;
@@ -133,7 +145,10 @@ MotionInput read_motion(const json& value, const std::string& field, MotionForm*
     if (!map.is_object()) throw bad_field(map_field, "'" + map_field + "' must map model joint names to the rig's");
     std::map<std::string, std::string> names;
     for (const auto& [model, user] : map.items()) {
-      if (!user.is_string()) throw bad_field(join(map_field, model), "joint names must be strings");
+      if (!user.is_string()) {
+        const std::string at = join(map_field, quoted_prefix(model));
+        throw bad_field(at, "'" + at + "': joint names must be strings");
+      }
       names[model] = user.get<std::string>();
     }
     motion.names = JointNameMap(names);

@@ -1,37 +1,48 @@
-// The HTTP service: every route of openapi.yaml on a cpp-httplib server, over one engine and
-// its batching worker pool. Handlers parse and validate the body, hand the work to the pool
-// and wait for it with a deadline; they never throw and never hand-write JSON.
+// The HTTP service: every route of openapi.yaml over one engine and its batching worker pool.
+// Handlers parse and validate the body, hand the work to the pool and wait for it with a
+// deadline; they never throw and never hand-write JSON. Every answer, errors of the connection
+// layer included, carries X-Request-Id and is logged and counted once.
 #pragma once
 
-#include <httplib.h>
-
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/stylize/stylizer.h"
+#include "server/api_error.h"
 #include "server/batcher.h"
+#include "server/cors.h"
+#include "server/http_server.h"
 #include "server/prometheus.h"
 
 namespace motionstyle::server {
 
 struct ServiceOptions {
-  size_t max_body_bytes = 64u << 20;  // Beyond this: 413.
+  size_t max_body_bytes = 64u << 20;  // Beyond this: 413, as soon as it is passed.
   int request_timeout_ms = 60000;     // Default deadline; X-Request-Timeout-Ms lowers it.
+  int header_timeout_ms = 10000;      // To receive a request's headers, from its first byte; then 408.
+  int body_timeout_ms = 60000;        // To receive its body, after the headers; then 408.
   std::vector<std::string> api_keys;  // Empty: no authentication.
-  // Connections served at once. cpp-httplib gives each open connection a thread, and a kept-alive
-  // connection keeps it while idle, so this must exceed the clients' connections (not the cores):
-  // with 8, a load test's 64 kept-alive connections waited seconds for a thread.
+  // Requests handled at once. Only whole requests take a thread (idle and slow connections
+  // wait in the connection layer's loop), and each waits on the batcher while it computes.
   int http_threads = 128;
+  int max_connections = 4096;  // Open connections; beyond, new ones are answered 503.
+  CorsPolicy cors;             // Which browser origins may call the API (off by default).
 };
 
 class Service {
  public:
   Service(std::shared_ptr<const Stylizer> stylizer, const BatcherOptions& batcher, const ServiceOptions& options);
 
-  // Registers the routes and handlers on `http`, and sets its connection threads and limits.
-  void install(httplib::Server& http);
+  // The connection layer's settings for this service: limits, deadlines, threads.
+  HttpServerOptions http_options() const;
+  // Routes a request and fills the answer. Thread-safe; never throws.
+  void handle(const HttpRequest& request, HttpResponse& response);
+  // The answer to a request the connection layer refuses (408, 413, 431, 503, ...).
+  HttpResponse refuse(const HttpRequest& request, const HttpParseError& error);
+
   // Runs `clip` through the engine once, then /readyz answers 200.
   Status warm_up(const Clip& clip);
   void set_ready(bool ready) { ready_ = ready; }
@@ -39,28 +50,49 @@ class Service {
   void drain() { batcher_.stop(); }
 
  private:
-  using Handler = std::function<void(const httplib::Request&, httplib::Response&)>;
-  Handler wrap(const std::string& endpoint, bool needs_key, Handler handler);
-  bool authorised(const httplib::Request& request) const;
-  Clock::time_point deadline_of(const httplib::Request& request) const;
+  using RouteHandler = std::function<void(const HttpRequest&, HttpResponse&)>;
+  struct Route {
+    std::string method, path;
+    std::string endpoint;  // The name in logs and metrics.
+    bool needs_key;
+    std::vector<std::string> body_types;  // Content types a POST body may have.
+    RouteHandler run;
+  };
 
-  void transfer(const httplib::Request& request, httplib::Response& response);
-  void interpolate(const httplib::Request& request, httplib::Response& response);
-  void edit_contacts(const httplib::Request& request, httplib::Response& response);
-  void project(const httplib::Request& request, httplib::Response& response);
-  void measure(const httplib::Request& request, httplib::Response& response);
-  void styles(httplib::Response& response) const;
-  void models(httplib::Response& response) const;
+  void add_routes();
+  const Route* find_route(const std::string& method, const std::string& path, std::string* out_allowed) const;
+  void check_body_type(const Route& route, const HttpRequest& request) const;
+  bool authorised(const HttpRequest& request) const;
+  Clock::time_point deadline_of(const HttpRequest& request) const;
+  // Logs and counts one answer.
+  void record(const std::string& endpoint, const std::string& id, const HttpRequest& request, int status,
+              Clock::time_point start);
+
+  void transfer(const HttpRequest& request, HttpResponse& response);
+  void interpolate(const HttpRequest& request, HttpResponse& response);
+  void edit_contacts(const HttpRequest& request, HttpResponse& response);
+  void project(const HttpRequest& request, HttpResponse& response);
+  void measure(const HttpRequest& request, HttpResponse& response);
+  void styles(HttpResponse& response) const;
+  void models(HttpResponse& response) const;
 
   // Waits for a queued job; 503 when it could not be queued, 504 when its deadline passed.
   template <typename T>
   JobOutcome<T> await(std::optional<std::future<JobOutcome<T>>> future, Clock::time_point deadline);
+  // Runs `compute` on a worker. The job owns `compute` and its result, so it may finish after
+  // this caller has answered 504 and gone.
+  template <typename T>
+  T run_task(std::function<Result<T>()> compute, Clock::time_point deadline, const HttpRequest& request);
 
   std::shared_ptr<const Stylizer> stylizer_;
   ServiceOptions options_;
   MetricsRegistry metrics_;
   Batcher batcher_;
   std::atomic<bool> ready_{false};
+  std::vector<Route> routes_;
 };
+
+// An HTTP server serving `service` (which must outlive it), with handle() and refuse() wired in.
+std::unique_ptr<HttpServer> make_http_server(Service& service);
 
 }  // namespace motionstyle::server

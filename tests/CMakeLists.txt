@@ -58,8 +58,18 @@ motionstyle_warnings(motionstyle_stylize_tests)
 gtest_discover_tests(motionstyle_stylize_tests DISCOVERY_TIMEOUT 120)
 
 # Integration tests: the real motionstyle-server on a loopback port, over HTTP.
-add_executable(motionstyle_server_tests server/contract_test.cpp server/deployment_test.cpp server/server_test.cpp)
-target_link_libraries(motionstyle_server_tests PRIVATE motionstyle_server GTest::gtest GTest::gtest_main)
+add_executable(motionstyle_server_tests
+  server/batcher_test.cpp
+  server/contract_test.cpp
+  server/cors_test.cpp
+  server/deployment_test.cpp
+  server/fuzz_corpus_test.cpp
+  server/hardening_test.cpp
+  server/http_parser_test.cpp
+  server/request_parsing_test.cpp
+  server/server_test.cpp
+)
+target_link_libraries(motionstyle_server_tests PRIVATE motionstyle_server PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
 target_include_directories(motionstyle_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motionstyle_server_tests PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            MOTIONSTYLE_SERVER_BINARY="$<TARGET_FILE:motionstyle-server>")

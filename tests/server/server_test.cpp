@@ -116,7 +116,7 @@ TEST(Server, MotionsAsJsonArraysAreAnsweredInArraysAndMatchTheBvhForm) {
   EXPECT_EQ(error["error"]["field"], "motion.skeleton[3].parent");
   json nan_like = walk_arrays();
   nan_like["frames"][2][5] = "x";
-  EXPECT_EQ(post("/project", {{"motion", nan_like}}, 422)["error"]["field"], "motion.frames[2]");
+  EXPECT_EQ(post("/project", {{"motion", nan_like}}, 422)["error"]["field"], "motion.frames[2][5]");
 }
 
 TEST(Server, ABvhBodyWithQueryOptionsGetsTheSameClipAsBvhText) {
