@@ -123,6 +123,22 @@ std::string output_path_problem(const std::string& output) {
   return "";
 }
 
+Status check_outputs_stay_in(const std::vector<BatchJob>& jobs, const std::string& out_dir) {
+  std::error_code error;
+  const fs::path root = fs::weakly_canonical(fs::absolute(out_dir), error);
+  if (error) return Status::Error("--out-dir " + out_dir + ": " + error.message());
+  for (const BatchJob& job : jobs) {
+    // weakly_canonical follows every link among the parts that exist.
+    const fs::path target = fs::weakly_canonical(root / job.output, error);
+    const auto [root_end, target_it] = std::mismatch(root.begin(), root.end(), target.begin(), target.end());
+    if (error || root_end != root.end() || target_it == target.end()) {
+      return Status::Error("row " + std::to_string(job.row) + ": output '" + job.output +
+                           "' leads outside --out-dir through a symbolic link (to " + target.string() + ")");
+    }
+  }
+  return Status::Ok();
+}
+
 Result<std::pair<int, int>> parse_row_range(const std::string& text) {
   const size_t dash = text.find('-');
   try {

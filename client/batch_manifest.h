@@ -26,6 +26,10 @@ Result<std::vector<BatchJob>> parse_batch_manifest(const std::string& text, cons
 // Why an output path would leave the output folder (absolute, `..`, empty); empty when it is fine.
 std::string output_path_problem(const std::string& output);
 
+// Checks that every job's output, with symbolic links already on disk followed, stays under
+// `out_dir`; the error names the first row that would write elsewhere.
+Status check_outputs_stay_in(const std::vector<BatchJob>& jobs, const std::string& out_dir);
+
 // "A-B" (1-based, both included) or "A"; the first and last row, or why it is not a range.
 Result<std::pair<int, int>> parse_row_range(const std::string& text);
 

@@ -227,6 +227,10 @@ int run_batch(const std::vector<std::string>& args) {
     std::cerr << "motionstyle batch: " << jobs.message() << "\n";
     return 2;
   }
+  if (Status inside = check_outputs_stay_in(jobs.value(), options.out_dir); !inside.ok()) {
+    std::cerr << "motionstyle batch: " << inside.message() << "\n";
+    return 2;
+  }
   const BatchSummary summary = run_batch_jobs(jobs.value(), options);
   const std::string text = summary.to_json(options).dump(2) + "\n";
   std::cout << text;

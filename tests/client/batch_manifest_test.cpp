@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "test_support.h"
+
 namespace motionstyle {
 namespace {
 
@@ -48,6 +52,24 @@ TEST(BatchManifest, RejectsOutputsThatLeaveTheOutputFolder) {
   }
   EXPECT_EQ(output_path_problem("shots/a/../b.bvh"), "contains '..'; outputs must stay under --out-dir");
   EXPECT_EQ(output_path_problem("shots/b.bvh"), "");
+}
+
+TEST(BatchManifest, RejectsOutputsThatLeaveTheOutputFolderThroughALink) {
+  namespace fs = std::filesystem;
+  const fs::path base = fs::path(testing::scratch_dir()) / "link_escape";
+  fs::remove_all(base);
+  fs::create_directories(base / "out" / "shots");
+  fs::create_directories(base / "outside");
+  fs::create_symlink(base / "outside", base / "out" / "link");
+  fs::create_symlink(base / "out" / "shots", base / "out" / "inner");
+  auto jobs = parse_batch_manifest("content,style,output\nc.bvh,elderly,shots/a.bvh\nc.bvh,elderly,inner/b.bvh\n"
+                                   "c.bvh,elderly,link/x.bvh\n", "/m");
+  ASSERT_TRUE(jobs.ok()) << jobs.message();
+  const Status s = check_outputs_stay_in(jobs.value(), (base / "out").string());
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.message().rfind("row 3: output 'link/x.bvh' leads outside --out-dir", 0), 0u) << s.message();
+  jobs.value().pop_back();
+  EXPECT_TRUE(check_outputs_stay_in(jobs.value(), (base / "out").string()).ok());
 }
 
 TEST(BatchManifest, NamesTheRowAndColumnAtFault) {
