@@ -45,11 +45,17 @@ class Sender {
     client_.set_tcp_nodelay(true);  // Headers and body go out at once, not after a delayed ACK.
     if (!target.api_key.empty()) headers_.emplace("X-API-Key", target.api_key);
   }
-  // The HTTP status, or 0 when no answer came.
+  // The HTTP status, or 0 when no answer came. A kept-alive connection that the server closed
+  // for idleness just as the request went out fails without an answer; every endpoint is a
+  // pure computation, so it is sent once more, on a new connection, as browsers do.
   int send() {
-    auto result = target_.method == "GET" ? client_.Get(target_.path, headers_)
-                                          : client_.Post(target_.path, headers_, target_.body, "application/json");
-    return result ? result->status : 0;
+    for (int attempt = 0;; ++attempt) {
+      auto result = target_.method == "GET" ? client_.Get(target_.path, headers_)
+                                            : client_.Post(target_.path, headers_, target_.body, "application/json");
+      if (result) return result->status;
+      const bool before_answer = result.error() == httplib::Error::Read || result.error() == httplib::Error::Write;
+      if (attempt > 0 || !before_answer) return 0;
+    }
   }
 
  private:
