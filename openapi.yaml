@@ -12,12 +12,20 @@ info:
     When the server has API keys, every route except /healthz, /readyz and GET /metrics needs
     `X-API-Key: KEY` or `Authorization: Bearer KEY`.
     `X-Request-Timeout-Ms` lowers the request's deadline (default 60 s): past it, 504.
+    Limits of the connection layer (server flags): a request's headers must arrive within
+    --header-timeout-ms (10 s) of its first byte and its body within --body-timeout-ms (60 s)
+    of the headers, else 408 and the connection closes; a body over --max-body-mb (64 MiB),
+    Content-Length or chunked, gets 413 as soon as the limit is passed; headers over 64 KiB
+    get 431. A POST body of another type than the route takes gets 415; a route called with
+    the wrong method gets 405 with `Allow`. Requests may be pipelined; each is answered in
+    order. Past --max-connections open connections, or with the queue full, 503 with
+    Retry-After.
 servers:
   - url: http://127.0.0.1:8080
 components:
   responses:
     Error:
-      description: "400 bad JSON, field or header; 401 no or wrong API key; 413 body too large; 422 unusable motion; 503 overloaded or not ready (with Retry-After when overloaded); 504 deadline passed."
+      description: "400 bad JSON, field, query parameter or header (named in `field`); 401 no or wrong API key; 404 no such route; 405 wrong method (with Allow); 408 headers or body too slow; 413 body too large; 415 body of a type the route does not take; 422 unusable motion (the field, and the BVH line or array entry); 431 headers too large; 503 overloaded or not ready (with Retry-After); 504 deadline passed."
       content:
         application/json:
           schema: {$ref: 'proto/error.response.schema.json'}
