@@ -2,6 +2,9 @@ openapi: 3.1.0
 info:
   title: motionstyle
   version: 0.1.0
+  license:
+    name: Code and API under the project's terms; bundled models and samples CC BY-NC 4.0 (non-commercial)
+    url: https://creativecommons.org/licenses/by-nc/4.0/
   description: |
     Motion style transfer with separate control of style, foot-contact timing and trajectory
     (Tang et al., SIGGRAPH Asia 2024). Motions travel as BVH text inside JSON, or as the same data in JSON arrays; an answer uses the form of its request (proto/motion.schema.json).
@@ -22,15 +25,83 @@ info:
     Retry-After.
 servers:
   - url: http://127.0.0.1:8080
+security:
+  - ApiKey: []
+  - Bearer: []
 components:
+  securitySchemes:
+    ApiKey: {type: apiKey, in: header, name: X-API-Key, description: A key from --api-key-file or MOTIONSTYLE_API_KEYS.}
+    Bearer: {type: http, scheme: bearer, description: 'The same key, sent as Authorization: Bearer KEY.'}
+  headers:
+    X-Request-Id:
+      description: The request's own X-Request-Id when it sent a usable one (1-128 visible ASCII characters), else a new one.
+      schema: {type: string}
+    Retry-After:
+      description: Seconds to wait before sending again.
+      schema: {type: integer}
+    Allow:
+      description: The methods the route takes.
+      schema: {type: string}
   responses:
     Error:
-      description: "400 bad JSON, field, query parameter or header (named in `field`); 401 no or wrong API key; 404 no such route; 405 wrong method (with Allow); 408 headers or body too slow; 413 body too large; 415 body of a type the route does not take; 422 unusable motion (the field, and the BVH line or array entry); 431 headers too large; 503 overloaded or not ready (with Retry-After); 504 deadline passed."
-      content:
+      description: "Any other error: {\"error\": {\"code\", \"message\", \"field\"?}} (proto/error.response.schema.json)."
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: &error_body
         application/json:
           schema: {$ref: 'proto/error.response.schema.json'}
+    BadRequest:
+      description: Bad JSON, or a field, query parameter or header that is malformed or out of range (named in `field`).
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: *error_body
+    Unauthorised:
+      description: No API key, or a wrong one, where the server has keys.
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: *error_body
+    ForbiddenOrigin:
+      description: A request from a browser page on an origin that --cors-origins does not allow.
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: *error_body
+    NotFound:
+      description: No such route.
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: *error_body
+    MethodNotAllowed:
+      description: The route does not take this method; Allow lists those it takes.
+      headers:
+        X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}
+        Allow: {$ref: '#/components/headers/Allow'}
+      content: *error_body
+    RequestTimeout:
+      description: The headers did not arrive within --header-timeout-ms of the first byte, or the body within --body-timeout-ms after them; the connection closes.
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: *error_body
+    TooLarge:
+      description: The body is over --max-body-mb (refused as soon as the limit is passed, chunked or not).
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: *error_body
+    UnsupportedMediaType:
+      description: A body of a type the route does not take (the message lists those it takes).
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: *error_body
+    UnusableMotion:
+      description: An unusable motion (a BVH error with its line, missing joints by name, a non-finite or huge value named like motion.frames[3][7], too short or too long) or an unknown style name.
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: *error_body
+    Unavailable:
+      description: Overloaded (the queue is full or there are too many connections) or not ready; retry after Retry-After.
+      headers:
+        X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}
+        Retry-After: {$ref: '#/components/headers/Retry-After'}
+      content: *error_body
+    DeadlineExceeded:
+      description: The request's deadline (X-Request-Timeout-Ms, or --request-timeout-ms) passed.
+      headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+      content: *error_body
     Stylized:
       description: The motion on the input's skeleton and frame rate, with its detected contacts; for a BVH body, the BVH text alone (X-Motion-Frames gives its frame count).
+      headers:
+        X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}
+        X-Motion-Frames: {description: 'With a BVH body: the frame count of the answer.', schema: {type: integer}}
       content:
         application/json:
           schema: {$ref: 'proto/stylized.response.schema.json'}
@@ -42,9 +113,20 @@ components:
       in: query
       description: With a BVH body only. Hip-velocity scale, 0.05 to 4 (default 1).
       schema: {type: number, minimum: 0.05, maximum: 4}
+    X-Request-Id:
+      name: X-Request-Id
+      in: header
+      description: Your id for this request (1-128 visible ASCII characters), echoed and logged.
+      schema: {type: string, maxLength: 128}
+    X-Request-Timeout-Ms:
+      name: X-Request-Timeout-Ms
+      in: header
+      description: Lowers the request's deadline (default --request-timeout-ms, 60 s); past it, 504.
+      schema: {type: integer, minimum: 1}
 paths:
   /transfer:
     post:
+      operationId: transfer
       summary: Restyle a content clip; each factor interpolates content -> target.
       parameters:
         - {name: style, in: query, description: With a BVH body only (then required). A style name (GET /styles)., schema: {type: string}}
@@ -52,27 +134,55 @@ paths:
         - {name: contact_weight, in: query, description: With a BVH body only. 0 to 1 (default 0)., schema: {type: number, minimum: 0, maximum: 1}}
         - {name: trajectory_weight, in: query, description: With a BVH body only. 0 to 1 (default 0)., schema: {type: number, minimum: 0, maximum: 1}}
         - {$ref: '#/components/parameters/speed_scale'}
+        - {$ref: '#/components/parameters/X-Request-Id'}
+        - {$ref: '#/components/parameters/X-Request-Timeout-Ms'}
       requestBody:
         required: true
         content:
           application/json:
             schema: {$ref: 'proto/transfer.request.schema.json'}
+            examples:
+              200-json-arrays: {externalValue: 'proto/examples/transfer.200.json-arrays.json'}
+              200-named-style: {externalValue: 'proto/examples/transfer.200.named-style.json'}
+              200-style-and-timing-from-a-clip: {externalValue: 'proto/examples/transfer.200.style-and-timing-from-a-clip.json'}
+              400-factor-out-of-range: {externalValue: 'proto/examples/transfer.400.factor-out-of-range.json'}
+              400-unknown-field: {externalValue: 'proto/examples/transfer.400.unknown-field.json'}
+              422-broken-bvh: {externalValue: 'proto/examples/transfer.422.broken-bvh.json'}
+              422-unknown-style: {externalValue: 'proto/examples/transfer.422.unknown-style.json'}
           text/plain:
             schema: {type: string, description: The content clip as BVH text.}
       responses:
         '200': {$ref: '#/components/responses/Stylized'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorised'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '413': {$ref: '#/components/responses/TooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/UnusableMotion'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+        '504': {$ref: '#/components/responses/DeadlineExceeded'}
         default: {$ref: '#/components/responses/Error'}
   /interpolate:
     post:
+      operationId: interpolate
       summary: A sweep of factor values, decoded as one batch.
+      parameters:
+        - {$ref: '#/components/parameters/X-Request-Id'}
+        - {$ref: '#/components/parameters/X-Request-Timeout-Ms'}
       requestBody:
         required: true
         content:
           application/json:
             schema: {$ref: 'proto/interpolate.request.schema.json'}
+            examples:
+              200-style-sweep: {externalValue: 'proto/examples/interpolate.200.style-sweep.json'}
       responses:
         '200':
           description: One result per step, each with its factors.
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
           content:
             application/json:
               schema:
@@ -82,79 +192,231 @@ paths:
                   results:
                     type: array
                     items: {$ref: 'proto/stylized.response.schema.json'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorised'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '413': {$ref: '#/components/responses/TooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/UnusableMotion'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+        '504': {$ref: '#/components/responses/DeadlineExceeded'}
         default: {$ref: '#/components/responses/Error'}
   /edit-contacts:
     post:
+      operationId: editContacts
       summary: Solve the paper's Eq. 6 for the hip velocity that gives the wanted contacts, then decode it.
+      parameters:
+        - {$ref: '#/components/parameters/X-Request-Id'}
+        - {$ref: '#/components/parameters/X-Request-Timeout-Ms'}
       requestBody:
         required: true
         content:
           application/json:
             schema: {$ref: 'proto/edit_contacts.request.schema.json'}
+            examples:
+              200-footstep: {externalValue: 'proto/examples/edit-contacts.200.footstep.json'}
+              200-swap-legs: {externalValue: 'proto/examples/edit-contacts.200.swap-legs.json'}
+              400-both-contacts-and-footsteps: {externalValue: 'proto/examples/edit-contacts.400.both-contacts-and-footsteps.json'}
       responses:
         '200':
           description: The edited motion, what was asked, and how close it came (agreement_before/after = share of foot-frames matching the request; contact_precision/recall on contact changes).
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
           content:
             application/json:
               schema: {$ref: 'proto/stylized.response.schema.json'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorised'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '413': {$ref: '#/components/responses/TooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/UnusableMotion'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+        '504': {$ref: '#/components/responses/DeadlineExceeded'}
         default: {$ref: '#/components/responses/Error'}
   /project:
     post:
+      operationId: project
       summary: Encode and decode through the manifold (clean-up), optionally with scaled or replaced hip velocity.
       parameters:
         - {$ref: '#/components/parameters/speed_scale'}
+        - {$ref: '#/components/parameters/X-Request-Id'}
+        - {$ref: '#/components/parameters/X-Request-Timeout-Ms'}
       requestBody:
         required: true
         content:
           application/json:
             schema: {$ref: 'proto/project.request.schema.json'}
+            examples:
+              200-faster: {externalValue: 'proto/examples/project.200.faster.json'}
+              200-hip-from-another-clip: {externalValue: 'proto/examples/project.200.hip-from-another-clip.json'}
+              422-json-arrays-short-row: {externalValue: 'proto/examples/project.422.json-arrays-short-row.json'}
           text/plain:
             schema: {type: string, description: The motion as BVH text.}
       responses:
         '200': {$ref: '#/components/responses/Stylized'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorised'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '413': {$ref: '#/components/responses/TooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/UnusableMotion'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+        '504': {$ref: '#/components/responses/DeadlineExceeded'}
         default: {$ref: '#/components/responses/Error'}
   /metrics:
     post:
+      operationId: measureMotion
       summary: Motion quality of a clip (contact precision/recall, foot skating, trajectory error against a reference, style).
+      parameters:
+        - {$ref: '#/components/parameters/X-Request-Id'}
+        - {$ref: '#/components/parameters/X-Request-Timeout-Ms'}
       requestBody:
         required: true
         content:
           application/json:
             schema: {$ref: 'proto/metrics.request.schema.json'}
+            examples:
+              200-against-a-reference: {externalValue: 'proto/examples/metrics.200.against-a-reference.json'}
       responses:
         '200':
-          description: contact_precision, contact_recall (against the reference's contacts, else against f_delta of the motion's own hip velocity), foot_skating, trajectory_xz_cm and trajectory_angle (with a reference), style {predicted, scores, matches?}.
+          description: contact_precision, contact_recall (against the reference's contacts, else against f_delta of the motion's own hip velocity), foot_skating, trajectory_xz_cm and trajectory_angle (with a reference), style {predicted, scores, matches?}, and for plots contacts (per frame, [left, right]) and hip_velocity (per frame at 30 fps, [x left, y up, z forward] in cm/frame).
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
           content:
             application/json:
-              schema: {type: object, required: [contact_precision, contact_recall, foot_skating, style]}
+              schema: {type: object, required: [contact_precision, contact_recall, foot_skating, style, contacts, hip_velocity]}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorised'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        '408': {$ref: '#/components/responses/RequestTimeout'}
+        '413': {$ref: '#/components/responses/TooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/UnusableMotion'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+        '504': {$ref: '#/components/responses/DeadlineExceeded'}
         default: {$ref: '#/components/responses/Error'}
     get:
+      operationId: prometheusMetrics
       summary: Prometheus metrics (text format 0.0.4).
+      security: []
       responses:
         '200':
           description: motionstyle_requests_total{endpoint,code}, motionstyle_request_duration_seconds, motionstyle_queue_duration_seconds, motionstyle_compute_duration_seconds, motionstyle_batch_size, motionstyle_batch_requests, motionstyle_queue_depth, motionstyle_model_info.
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
           content:
             text/plain: {schema: {type: string}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        default: {$ref: '#/components/responses/Error'}
   /healthz:
     get:
+      operationId: health
       summary: The process is up.
+      security: []
       responses:
-        '200': {description: '{"status": "ok"}'}
+        '200':
+          description: '{"status": "ok"}'
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        default: {$ref: '#/components/responses/Error'}
   /readyz:
     get:
+      operationId: readiness
       summary: The models are loaded and warmed up, and the server is not draining.
+      security: []
       responses:
-        '200': {description: '{"status": "ready"}'}
-        '503': {$ref: '#/components/responses/Error'}
+        '200':
+          description: '{"status": "ready"}'
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+        '503': {$ref: '#/components/responses/Unavailable'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        default: {$ref: '#/components/responses/Error'}
+  /version:
+    get:
+      operationId: version
+      summary: The build (version, git revision) and each model's tag, training steps and data hash.
+      security: []
+      responses:
+        '200':
+          description: '{"version", "git_revision", "models": [{"tag", "steps", "data_hash"}]}'
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [version, git_revision, models]
+                properties:
+                  version: {type: string}
+                  git_revision: {type: string}
+                  models:
+                    type: array
+                    items:
+                      type: object
+                      required: [tag, steps, data_hash]
+                      properties: {tag: {type: string}, steps: {type: integer}, data_hash: {type: string}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        default: {$ref: '#/components/responses/Error'}
+  /openapi.yaml:
+    get:
+      operationId: contract
+      summary: This contract.
+      security: []
+      responses:
+        '200':
+          description: openapi.yaml as built into the server.
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+          content:
+            application/yaml: {schema: {type: string}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        default: {$ref: '#/components/responses/Error'}
   /models:
     get:
+      operationId: models
       summary: The loaded networks (steps, data hash, hyper-parameters, training log), style labels, window, batching.
       responses:
-        '200': {description: 'models, style_labels, window_frames, fps, max_batch, workers'}
+        '200':
+          description: 'models, style_labels, window_frames, fps, max_batch, workers'
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+          content:
+            application/json: {schema: {type: object, required: [models, style_labels]}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorised'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        '503': {$ref: '#/components/responses/Unavailable'}
         default: {$ref: '#/components/responses/Error'}
   /styles:
     get:
+      operationId: styles
       summary: 'The named style clips bundled with the model, for {"style": {"name": ...}}.'
       responses:
-        '200': {description: 'styles: [{name, seconds}]'}
+        '200':
+          description: 'styles: [{name, seconds}]'
+          headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
+          content:
+            application/json: {schema: {type: object, required: [styles]}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorised'}
+        '403': {$ref: '#/components/responses/ForbiddenOrigin'}
+        '405': {$ref: '#/components/responses/MethodNotAllowed'}
+        '503': {$ref: '#/components/responses/Unavailable'}
         default: {$ref: '#/components/responses/Error'}

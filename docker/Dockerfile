@@ -6,12 +6,15 @@
 
 FROM debian:bookworm AS build
 WORKDIR /src
-COPY CMakeLists.txt ./
+COPY CMakeLists.txt openapi.yaml ./
 COPY scripts/ scripts/
+COPY web/ web/
+COPY data/samples/ data/samples/
 COPY core/ core/
 COPY server/ server/
 COPY client/ client/
-RUN MOTIONSTYLE_CMAKE_ARGS="-DMOTIONSTYLE_BUILD_TESTS=OFF -DMOTIONSTYLE_BUILD_BENCH=OFF" scripts/setup.sh \
+RUN MOTIONSTYLE_CMAKE_ARGS="-DMOTIONSTYLE_BUILD_TESTS=OFF -DMOTIONSTYLE_BUILD_BENCH=OFF" MOTIONSTYLE_WEB_TESTS=0 \
+    scripts/setup.sh \
  && strip build/server/motionstyle-server build/client/motionstyle
 
 FROM debian:bookworm-slim
@@ -25,13 +28,15 @@ RUN apt-get update -qq \
 COPY --from=build /src/build/server/motionstyle-server /src/build/client/motionstyle /usr/local/bin/
 COPY models/default/ /srv/motionstyle/models/default/
 COPY data/samples/ /srv/motionstyle/data/samples/
+COPY --from=build /src/web/dist/ /srv/motionstyle/web/dist/
 USER motionstyle
 WORKDIR /srv/motionstyle
 # Listen on every interface inside the container; workers x threads should match the CPUs the
 # container is given (the default counts the host's cores, not a cgroup's quota).
 ENV MOTIONSTYLE_HOST=0.0.0.0 \
     MOTIONSTYLE_PORT=8080 \
-    MOTIONSTYLE_MODELS=/srv/motionstyle/models/default
+    MOTIONSTYLE_MODELS=/srv/motionstyle/models/default \
+    MOTIONSTYLE_WEB_DIR=/srv/motionstyle/web/dist
 EXPOSE 8080
 HEALTHCHECK --interval=15s --timeout=3s --start-period=60s --retries=3 \
   CMD curl -fsS http://127.0.0.1:8080/healthz >/dev/null || exit 1

@@ -11,7 +11,11 @@ packages=(
   libtorch-dev libopenblas0-pthread
   libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
+  nodejs npm
 )
+# The browser of the page's tests; MOTIONSTYLE_WEB_TESTS=0 (the container build) leaves it out.
+web_tests=${MOTIONSTYLE_WEB_TESTS:-1}
+[ "$web_tests" = 0 ] || packages+=(chromium)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -30,3 +34,13 @@ build_type=${MOTIONSTYLE_BUILD_TYPE:-Release}
 # shellcheck disable=SC2086
 cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" ${MOTIONSTYLE_CMAKE_ARGS:-} >/dev/null
 cmake --build build -j"${MOTIONSTYLE_JOBS:-2}"
+
+# The page served at GET / (web/, three.js pinned in web/package-lock.json), and the tools of
+# the browser and contract tests (playwright-core, @redocly/cli). Installed again only when the
+# lock file changes; without it the server serves the API alone.
+if [ ! -f web/node_modules/.package-lock.json ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
+  omit=""
+  [ "$web_tests" = 0 ] && omit="--omit=dev"
+  (cd web && npm ci --no-audit --no-fund --loglevel=error $omit)
+fi
+node web/build.mjs >/dev/null

@@ -17,6 +17,7 @@ struct ServerConfig {
   std::string models = "models/default";
   int intra_op_threads = 1;  // Per worker: workers x threads should fit the cores.
   std::string api_key_file;
+  std::string web_dir = "web/dist";  // The page at GET /, when it is built there.
   BatcherOptions batcher;
   ServiceOptions service;
 };

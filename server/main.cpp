@@ -1,6 +1,7 @@
 // motionstyle-server: the engine behind HTTP/JSON (DESIGN.md section 6). Loads the models,
 // warms them up, then serves; SIGTERM or SIGINT stop new connections, finish what is in
 // flight and exit 0.
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include <malloc.h>
@@ -59,7 +60,16 @@ int main(int argc, char** argv) {
     return 1;
   }
   raise_open_file_limit();
-  Service service(stylizer.value(), c.batcher, c.service);
+  ServiceOptions service_options = c.service;
+  if (auto site = StaticSite::Load(c.web_dir); site.ok()) {
+    service_options.site = site.value();
+  } else {
+    const auto quoted = [](const std::string& text) {
+      return nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    };
+    spdlog::info("\"message\":{}", quoted("no page to serve at GET / (" + site.message() + "): the API alone"));
+  }
+  Service service(stylizer.value(), c.batcher, service_options);
   const std::unique_ptr<HttpServer> http = make_http_server(service);
   const int port = http->bind(c.host, c.port);
   if (port < 0) {

@@ -11,6 +11,7 @@
 #include "core/motion/message_text.h"
 #include "core/motion/resample.h"
 #include "core/stylize/quality_report.h"
+#include "server/build_info.h"
 #include "server/json_fields.h"
 #include "server/motion_codec.h"
 #include "server/request_headers.h"
@@ -131,6 +132,8 @@ void Service::add_routes() {
   get("/metrics", "metrics_text", false, [this](const auto&, auto& res) {
     res.set_content(metrics_.render(), "text/plain; version=0.0.4");
   });
+  get("/version", "version", false, [this](const auto&, auto& res) { version(res); });
+  get("/openapi.yaml", "openapi", false, [](const auto&, auto& res) { res.set_content(openapi_text(), "application/yaml"); });
   get("/styles", "styles", true, [this](const auto&, auto& res) { styles(res); });
   get("/models", "models", true, [this](const auto&, auto& res) { models(res); });
   post("/transfer", "transfer", json_or_bvh, [this](const auto& req, auto& res) { transfer(req, res); });
@@ -203,7 +206,15 @@ void Service::handle(const HttpRequest& request, HttpResponse& response) {
       throw ApiError(ErrorKind::kForbiddenOrigin, "requests from origin '" + quoted_prefix(request.get_header_value("Origin")) +
                                                       "' are not allowed (the server's --cors-origins)");
     }
-    if (!route && allowed.empty()) throw ApiError(ErrorKind::kNotFound, "no such route");
+    if (!route && allowed.empty()) {
+      if (serve_site_file(request, response)) {
+        endpoint = "page";
+      } else if (request.path == "/" && request.method == "GET") {
+        throw ApiError(ErrorKind::kNotFound, "the page is not built here (scripts/setup.sh builds web/dist); the API is served");
+      } else {
+        throw ApiError(ErrorKind::kNotFound, "no such route");
+      }
+    }
     if (!route && request.method == "OPTIONS") {
       // A CORS preflight, or a client asking what the route takes.
       if (is_preflight(request)) {
@@ -212,7 +223,7 @@ void Service::handle(const HttpRequest& request, HttpResponse& response) {
         response.status = 204;
         response.set_header("Allow", allowed + ", OPTIONS");
       }
-    } else if (!route) {
+    } else if (!route && endpoint != "page") {
       response.set_header("Allow", allowed + ", OPTIONS");
       throw ApiError(ErrorKind::kMethodNotAllowed, request.path + " takes " + allowed);
     }
@@ -360,6 +371,25 @@ void Service::models(HttpResponse& response) const {
   send_json(response, 200, {{"models", list}, {"style_labels", stylizer_->style_labels()},
                             {"window_frames", stylizer_->window()}, {"fps", std::lround(1.0 / kModelFrameTime)},
                             {"max_batch", batcher_.options().max_batch}, {"workers", batcher_.options().workers}});
+}
+
+void Service::version(HttpResponse& response) const {
+  json models = json::array();
+  for (const ModelDescription& m : stylizer_->models()) {
+    models.push_back({{"tag", m.tag}, {"steps", m.steps}, {"data_hash", m.data_hash}});
+  }
+  send_json(response, 200, {{"version", build_version()}, {"git_revision", build_revision()}, {"models", models}});
+}
+
+bool Service::serve_site_file(const HttpRequest& request, HttpResponse& response) const {
+  if (!options_.site || request.method != "GET") return false;
+  const StaticSite::File* file = options_.site->find(request.path);
+  if (!file) return false;
+  response.status = 200;
+  response.set_content(file->content, file->content_type);
+  // Revalidated on each load, so that a rebuilt page shows at once.
+  response.set_header("Cache-Control", "no-cache");
+  return true;
 }
 
 Status Service::warm_up(const Clip& clip) {

@@ -16,6 +16,7 @@
 #include "server/cors.h"
 #include "server/http_server.h"
 #include "server/prometheus.h"
+#include "server/static_site.h"
 
 namespace motionstyle::server {
 
@@ -30,6 +31,7 @@ struct ServiceOptions {
   int http_threads = 128;
   int max_connections = 4096;  // Open connections; beyond, new ones are answered 503.
   CorsPolicy cors;             // Which browser origins may call the API (off by default).
+  std::shared_ptr<const StaticSite> site;  // The page at GET /; null: the API alone.
 };
 
 class Service {
@@ -75,6 +77,9 @@ class Service {
   void measure(const HttpRequest& request, HttpResponse& response);
   void styles(HttpResponse& response) const;
   void models(HttpResponse& response) const;
+  void version(HttpResponse& response) const;
+  // GET of a file of the page; false when there is no such file.
+  bool serve_site_file(const HttpRequest& request, HttpResponse& response) const;
 
   // Waits for a queued job; 503 when it could not be queued, 504 when its deadline passed.
   template <typename T>

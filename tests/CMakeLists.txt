@@ -94,3 +94,12 @@ target_compile_definitions(motionstyle_client_tests PRIVATE MOTIONSTYLE_SOURCE_D
 add_dependencies(motionstyle_client_tests motionstyle-server motionstyle)
 motionstyle_warnings(motionstyle_client_tests)
 gtest_discover_tests(motionstyle_client_tests DISCOVERY_TIMEOUT 60)
+
+# The page in a real browser (Debian's Chromium, playwright-core) and the contract under the
+# linter that API tools run; both come from web/ (scripts/setup.sh installs them).
+add_test(NAME WebPage.InChromium COMMAND node --test ${PROJECT_SOURCE_DIR}/web/test/)
+set_tests_properties(WebPage.InChromium PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "MOTIONSTYLE_SERVER_BINARY=$<TARGET_FILE:motionstyle-server>")
+add_test(NAME OpenApi.PassesRedoclyLint
+         COMMAND ${PROJECT_SOURCE_DIR}/web/node_modules/.bin/redocly lint --format=stylish ${PROJECT_SOURCE_DIR}/openapi.yaml
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)

@@ -41,6 +41,14 @@ Result<nlohmann::json> quality_report(const Stylizer& stylizer, const MotionInpu
   if (!expected_style.empty()) style["matches"] = scores.value().predicted == expected_style;
   out["style"] = style;
   out["frames"] = motion.clip.frames;
+  // For plots of the clip (the paper's Fig. 2): its contacts per frame, and the hip velocity
+  // in the body's local frame (x left, y up, z forward; cm per frame at 30 fps).
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const auto& c : own.value()) contacts.push_back({c[0], c[1]});
+  out["contacts"] = contacts;
+  nlohmann::json hip = nlohmann::json::array();
+  for (const Vec3& v : a.value().hip.velocity) hip.push_back({v.x, v.y, v.z});
+  out["hip_velocity"] = hip;
   return out;
 }
 

@@ -33,7 +33,7 @@ json expand(json value) {
 
 TEST(Contract, EveryRouteOfTheOpenApiFileIsServed) {
   std::ifstream in(source_path("openapi.yaml"));
-  const std::regex path_line("^  (/[a-z-]+):\\s*$"), method_line("^    (get|post):\\s*$");
+  const std::regex path_line("^  (/[a-z.-]+):\\s*$"), method_line("^    (get|post):\\s*$");
   std::string line, path;
   int routes = 0;
   while (std::getline(in, line)) {
@@ -48,7 +48,33 @@ TEST(Contract, EveryRouteOfTheOpenApiFileIsServed) {
     EXPECT_LT(response->status, 500) << m[1] << " " << path;
     ++routes;
   }
-  EXPECT_EQ(routes, 10);  // 4 POST-only, POST and GET /metrics, 4 GET-only.
+  EXPECT_EQ(routes, 12);  // 4 POST-only, POST and GET /metrics, 6 GET-only.
+}
+
+TEST(Contract, TheServerServesItsContractAndVersion) {
+  auto client = server().client();
+  auto contract = client->Get("/openapi.yaml");
+  ASSERT_TRUE(contract);
+  EXPECT_EQ(contract->status, 200);
+  EXPECT_EQ(contract->body, read_text(source_path("openapi.yaml")));
+  auto version = client->Get("/version");
+  ASSERT_TRUE(version);
+  const json v = json::parse(version->body);
+  EXPECT_FALSE(v["version"].get<std::string>().empty());
+  EXPECT_FALSE(v["git_revision"].get<std::string>().empty());
+  ASSERT_EQ(v["models"].size(), 4u);
+  for (const json& m : v["models"]) {
+    EXPECT_TRUE(m.contains("tag") && m.contains("steps") && m.contains("data_hash")) << m.dump();
+  }
+}
+
+TEST(Contract, WithoutTheBuiltPageTheRootSaysSoAndTheApiServes) {
+  ServerProcess bare({"--workers", "1", "--web-dir", scratch_dir() + "/no-page-here"});
+  auto root = bare.client()->Get("/");
+  ASSERT_TRUE(root);
+  EXPECT_EQ(root->status, 404);
+  EXPECT_NE(json::parse(root->body)["error"]["message"].get<std::string>().find("not built"), std::string::npos);
+  EXPECT_EQ(bare.client()->Get("/healthz")->status, 200);
 }
 
 TEST(Contract, EveryExampleValidatesAndGetsItsDocumentedStatus) {

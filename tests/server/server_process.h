@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "test_support.h"
@@ -36,19 +37,34 @@ class ServerProcess {
       _exit(127);
     }
     close(out[1]);
-    // The first line on stdout is "listening on http://127.0.0.1:PORT ...", once it is ready.
+    // Log lines (JSON) may come first; "listening on http://127.0.0.1:PORT ..." once it is ready.
     FILE* stream = fdopen(out[0], "r");
-    char line[512] = {0};
-    if (!fgets(line, sizeof line, stream)) throw std::runtime_error("the server exited before listening");
     stdout_ = stream;
-    const std::string text = line;
-    const size_t colon = text.find("127.0.0.1:");
-    if (colon == std::string::npos) throw std::runtime_error("unexpected first line: " + text);
-    port_ = std::stoi(text.substr(colon + 10));
+    char line[4096] = {0};
+    while (fgets(line, sizeof line, stream)) {
+      const std::string text = line;
+      const size_t colon = text.find("listening on http://127.0.0.1:");
+      if (colon == std::string::npos) continue;
+      port_ = std::stoi(text.substr(colon + 30));
+      // The server logs a line per request to stdout: keep reading it, so that a full pipe
+      // never blocks the server.
+      drain_ = std::thread([stream] {
+        char rest[4096];
+        while (fgets(rest, sizeof rest, stream)) {
+        }
+      });
+      return;
+    }
+    // Do not leave a server behind (it would hold the test's output open).
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+    throw std::runtime_error("the server exited before listening");
   }
 
   ~ServerProcess() {
     if (pid_ > 0) stop();
+    if (drain_.joinable()) drain_.join();
     if (stdout_) fclose(stdout_);
   }
 
@@ -73,6 +89,7 @@ class ServerProcess {
   pid_t pid_ = -1;
   int port_ = 0;
   FILE* stdout_ = nullptr;
+  std::thread drain_;
 };
 
 inline std::string read_text(const std::string& path) {

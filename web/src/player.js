@@ -1,0 +1,108 @@
+// The 3D player: input and output side by side on a floor, orbit with the mouse, play/pause,
+// scrub and loop. Clips are drawn as bones (lines) and joints (points).
+import * as THREE from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { framePositions } from "./bvh.js";
+
+const SIDE_BY_SIDE_CM = 160;  // Between the two characters.
+
+class Figure {
+  constructor(scene, clip, color, shiftX) {
+    this.clip = clip;
+    this.shiftX = shiftX;
+    // Bones join each joint to its parent.
+    this.bones = clip.joints.map((j, i) => [j.parent, i]).filter(([p]) => p >= 0);
+    this.lineGeometry = new THREE.BufferGeometry();
+    this.lineGeometry.setAttribute("position", new THREE.Float32BufferAttribute(new Float32Array(this.bones.length * 6), 3));
+    this.pointGeometry = new THREE.BufferGeometry();
+    this.pointGeometry.setAttribute("position", new THREE.Float32BufferAttribute(new Float32Array(clip.joints.length * 3), 3));
+    this.lines = new THREE.LineSegments(this.lineGeometry, new THREE.LineBasicMaterial({ color }));
+    this.points = new THREE.Points(this.pointGeometry, new THREE.PointsMaterial({ color, size: 5, sizeAttenuation: false }));
+    scene.add(this.lines, this.points);
+    this.origin = framePositions(clip, 0)[0];
+  }
+
+  show(frame) {
+    const p = framePositions(this.clip, Math.min(frame, this.clip.frames.length - 1));
+    // Both start above the same spot, side by side; each keeps its own path from there.
+    const place = (q) => [q[0] - this.origin[0] + this.shiftX, q[1], q[2] - this.origin[2]];
+    const line = this.lineGeometry.attributes.position;
+    this.bones.forEach(([a, b], k) => {
+      line.setXYZ(2 * k, ...place(p[a]));
+      line.setXYZ(2 * k + 1, ...place(p[b]));
+    });
+    line.needsUpdate = true;
+    const points = this.pointGeometry.attributes.position;
+    p.forEach((q, j) => points.setXYZ(j, ...place(q)));
+    points.needsUpdate = true;
+  }
+
+  dispose(scene) {
+    scene.remove(this.lines, this.points);
+    this.lineGeometry.dispose();
+    this.pointGeometry.dispose();
+  }
+}
+
+export class Player {
+  constructor(canvas) {
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setClearColor(0xeceff1);
+    this.scene = new THREE.Scene();
+    this.camera = new THREE.PerspectiveCamera(45, canvas.width / canvas.height, 1, 10000);
+    this.camera.position.set(0, 160, 400);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.target.set(0, 90, 0);
+    this.controls.update();
+    const grid = new THREE.GridHelper(1200, 24, 0x90a4ae, 0xcfd8dc);
+    this.scene.add(grid);
+    this.figures = [];
+    this.playing = true;
+    this.loop = true;
+    this.time = 0;
+    this.onFrame = () => {};
+    let last = performance.now();
+    const tick = (now) => {
+      if (this.playing && this.figures.length) this.advance((now - last) / 1000);
+      last = now;
+      this.render();
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  }
+
+  // Shows `input` alone, or `input` and `output` side by side.
+  setClips(input, output) {
+    for (const f of this.figures) f.dispose(this.scene);
+    this.figures = [new Figure(this.scene, input, 0x455a64, output ? -SIDE_BY_SIDE_CM / 2 : 0)];
+    if (output) this.figures.push(new Figure(this.scene, output, 0xd84315, SIDE_BY_SIDE_CM / 2));
+    this.time = 0;
+    this.showTime();
+  }
+
+  get frameTime() { return this.figures.length ? this.figures[0].clip.frameTime : 1 / 30; }
+  get frameCount() { return Math.max(0, ...this.figures.map((f) => f.clip.frames.length)); }
+  get frame() { return Math.floor(this.time / this.frameTime + 1e-6); }
+
+  advance(seconds) {
+    const duration = this.frameCount * this.frameTime;
+    this.time += seconds;
+    if (this.time >= duration) {
+      if (this.loop) this.time %= duration;
+      else { this.time = duration - this.frameTime; this.playing = false; }
+    }
+    this.showTime();
+  }
+
+  seek(frame) {
+    this.time = frame * this.frameTime;
+    this.showTime();
+  }
+
+  showTime() {
+    for (const f of this.figures) f.show(Math.floor(this.time / f.clip.frameTime + 1e-6));
+    this.onFrame(this.frame);
+  }
+
+  render() { this.renderer.render(this.scene, this.camera); }
+}
