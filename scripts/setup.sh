@@ -11,8 +11,11 @@ packages=(
   libtorch-dev libopenblas0-pthread
   libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
-  nodejs npm
 )
+# Node.js and npm for the page (web/): Debian's, unless the machine has them already (some come
+# with a Node.js of their own, which carries npm and conflicts with Debian's npm package).
+command -v node >/dev/null || packages+=(nodejs)
+command -v npm >/dev/null || packages+=(npm)
 # The browser of the page's tests; MOTIONSTYLE_WEB_TESTS=0 (the container build) leaves it out.
 web_tests=${MOTIONSTYLE_WEB_TESTS:-1}
 [ "$web_tests" = 0 ] || packages+=(chromium)

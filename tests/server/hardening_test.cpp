@@ -58,15 +58,6 @@ long counter(const std::string& metrics, const std::string& endpoint, int code) 
   return at == std::string::npos ? 0 : std::stol(metrics.substr(at + key.size()));
 }
 
-long resident_kb(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  }
-  return -1;
-}
-
 bool alive(pid_t pid) { return kill(pid, 0) == 0; }
 
 // A clip of about `seconds` made of the sample walk's frames repeated.

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -91,6 +92,16 @@ class ServerProcess {
   FILE* stdout_ = nullptr;
   std::thread drain_;
 };
+
+// The resident memory of process `pid`, in kB (-1 if it cannot be read).
+inline long resident_kb(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
 
 inline std::string read_text(const std::string& path) {
   FILE* f = fopen(path.c_str(), "rb");

@@ -189,15 +189,6 @@ TEST(Server, BadInputGetsTheRightStatusAndNamesTheProblem) {
   post("/transfer", {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}}, 200);
 }
 
-long resident_kb(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  }
-  return -1;
-}
-
 TEST(Server, TheBadInputSuiteLeavesMemoryAndResultsAsTheyWere) {
   const json good = {{"content", {{"bvh", walk_bvh()}}}, {"style", {{"name", "elderly"}}}};
   const json before = post("/transfer", good, 200);
