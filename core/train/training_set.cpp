@@ -13,12 +13,31 @@ WindowBatch make_batch(int batch, int window, int dimension) {
   b.contacts = torch::empty({batch, window, 2});
   b.styles = torch::empty({batch}, torch::kInt64);
   b.contents = torch::empty({batch}, torch::kInt64);
+  b.mirrored = torch::empty({batch}, torch::kBool);
   return b;
+}
+
+// Clip `clip` (of `frames` frames) joins a list of sampleable clips and its cumulative window counts.
+void append_clip(int clip, int frames, int window, std::vector<int>& clips, std::vector<long>& offsets) {
+  clips.push_back(clip);
+  offsets.push_back((offsets.empty() ? 0 : offsets.back()) + frames - window + 1);
+}
+
+// A window position drawn uniformly over all of a list's windows: (clip, first frame).
+std::pair<int, int> draw_window(std::mt19937& rng, const std::vector<int>& clips,
+                                const std::vector<long>& offsets) {
+  std::uniform_int_distribution<long> position(0, offsets.back() - 1);
+  const long p = position(rng);
+  const size_t k = std::upper_bound(offsets.begin(), offsets.end(), p) - offsets.begin();
+  return {clips[k], static_cast<int>(p - (k == 0 ? 0 : offsets[k - 1]))};
 }
 
 }  // namespace
 
 TrainingSet::TrainingSet(FeatureCache cache, int window) : cache_(std::move(cache)), window_(window) {
+  const size_t pairs = cache_.contents.size() * cache_.styles.size();
+  train_pairs_.resize(pairs);
+  validation_pairs_.resize(pairs);
   std::vector<double> hip_sum_squares(4, 0.0);
   long hip_frames = 0;
   for (size_t i = 0; i < cache_.clips.size(); ++i) {
@@ -32,10 +51,11 @@ TrainingSet::TrainingSet(FeatureCache cache, int window) : cache_(std::move(cach
       hip_frames += clip.frames;
     }
     if (clip.frames < window_) continue;
-    auto& list = train ? train_clips_ : validation_clips_;
-    auto& offsets = train ? train_offsets_ : validation_offsets_;
-    list.push_back(static_cast<int>(i));
-    offsets.push_back((offsets.empty() ? 0 : offsets.back()) + clip.frames - window_ + 1);
+    const int index = static_cast<int>(i);
+    append_clip(index, clip.frames, window_, train ? train_clips_ : validation_clips_,
+                train ? train_offsets_ : validation_offsets_);
+    PairWindows& pair = (train ? train_pairs_ : validation_pairs_)[clip.content * cache_.styles.size() + clip.style];
+    append_clip(index, clip.frames, window_, pair.clips, pair.offsets);
   }
   feature_stats_.finalize();
   // The hip velocity is only scaled, never shifted, so that scaling h by a factor (speed
@@ -74,19 +94,43 @@ WindowBatch TrainingSet::sample(std::mt19937& rng, int batch, Split split,
   const auto& list = clips(split);
   const auto& offsets = split == Split::kTrain ? train_offsets_ : validation_offsets_;
   WindowBatch b = make_batch(batch, window_, cache_.feature_dimension);
-  std::uniform_int_distribution<long> position(0, offsets.back() - 1);
   std::bernoulli_distribution mirror(mirror_probability);
   for (int i = 0; i < batch; ++i) {
-    const long p = position(rng);
-    const size_t k = std::upper_bound(offsets.begin(), offsets.end(), p) - offsets.begin();
-    const int start = static_cast<int>(p - (k == 0 ? 0 : offsets[k - 1]));
-    const int clip = list[k];
-    window_into(clip, start, mirror(rng), b.features[i].data_ptr<float>(),
+    const auto [clip, start] = draw_window(rng, list, offsets);
+    const bool mirrored = mirror(rng);
+    window_into(clip, start, mirrored, b.features[i].data_ptr<float>(),
                 b.hip[i].data_ptr<float>(), b.contacts[i].data_ptr<float>());
     b.styles[i] = cache_.clips[clip].style;
     b.contents[i] = cache_.clips[clip].content;
+    b.mirrored[i] = mirrored;
   }
   return b;
+}
+
+std::pair<WindowBatch, torch::Tensor> TrainingSet::sample_matching(
+    std::mt19937& rng, const std::vector<WindowRequest>& requests, Split split) const {
+  const auto& pairs = split == Split::kTrain ? train_pairs_ : validation_pairs_;
+  const int batch = static_cast<int>(requests.size());
+  WindowBatch b = make_batch(batch, window_, cache_.feature_dimension);
+  b.features.zero_();
+  b.hip.zero_();
+  b.contacts.zero_();
+  torch::Tensor found = torch::zeros({batch});
+  for (int i = 0; i < batch; ++i) {
+    const WindowRequest& r = requests[i];
+    b.styles[i] = r.style;
+    b.contents[i] = r.content;
+    b.mirrored[i] = r.mirrored;
+    const size_t styles = cache_.styles.size();
+    if (r.content < 0 || r.style < 0 || static_cast<size_t>(r.style) >= styles) continue;
+    const size_t key = static_cast<size_t>(r.content) * styles + static_cast<size_t>(r.style);
+    if (key >= pairs.size() || pairs[key].clips.empty()) continue;
+    const auto [clip, start] = draw_window(rng, pairs[key].clips, pairs[key].offsets);
+    window_into(clip, start, r.mirrored, b.features[i].data_ptr<float>(), b.hip[i].data_ptr<float>(),
+                b.contacts[i].data_ptr<float>());
+    found[i] = 1.0f;
+  }
+  return {std::move(b), found};
 }
 
 std::vector<WindowBatch> TrainingSet::sequential(Split split, int batch) const {
@@ -104,6 +148,7 @@ std::vector<WindowBatch> TrainingSet::sequential(Split split, int batch) const {
                   b.contacts[i].data_ptr<float>());
       b.styles[i] = cache_.clips[clip].style;
       b.contents[i] = cache_.clips[clip].content;
+      b.mirrored[i] = false;
     }
     out.push_back(std::move(b));
   }

@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "core/train/feature_cache.h"
@@ -18,6 +19,14 @@ struct WindowBatch {
   torch::Tensor contacts;  // [B, T, 2] float 0/1.
   torch::Tensor styles;    // [B] int64 style label.
   torch::Tensor contents;  // [B] int64 content label.
+  torch::Tensor mirrored;  // [B] bool: the window was mirrored (left and right swapped).
+};
+
+// What sample_matching() should draw, one entry per window.
+struct WindowRequest {
+  int content = 0;  // Content label.
+  int style = 0;    // Style label.
+  bool mirrored = false;
 };
 
 class TrainingSet {
@@ -38,6 +47,14 @@ class TrainingSet {
   // with probability `mirror_probability`.
   WindowBatch sample(std::mt19937& rng, int batch, Split split, double mirror_probability) const;
 
+  // One window per request, drawn uniformly over the window positions of the split's clips of
+  // that (content, style): the real performance of a content in another style, since the data
+  // is a grid of contents x styles. Returns the batch and, per request, whether such a clip
+  // exists ([B] float 1/0; a window of a missing pair is left zero).
+  std::pair<WindowBatch, torch::Tensor> sample_matching(std::mt19937& rng,
+                                                        const std::vector<WindowRequest>& requests,
+                                                        Split split) const;
+
   // Every non-overlapping window of the split, in order (for evaluation), `batch` at a time.
   std::vector<WindowBatch> sequential(Split split, int batch) const;
 
@@ -52,6 +69,12 @@ class TrainingSet {
   std::vector<float> hip_scale_;
   std::vector<int> train_clips_, validation_clips_;
   std::vector<long> train_offsets_, validation_offsets_;  // Cumulative window counts.
+  // The same lists per (content, style) pair, keyed content * styles + style, for each split.
+  struct PairWindows {
+    std::vector<int> clips;
+    std::vector<long> offsets;
+  };
+  std::vector<PairWindows> train_pairs_, validation_pairs_;
 };
 
 }  // namespace motionstyle

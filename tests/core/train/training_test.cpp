@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -74,6 +75,39 @@ TEST(TrainingSet, NormalisesWithTrainingStatisticsAndMirrorsConsistently) {
   EXPECT_FLOAT_EQ(hb[2], ha[2]);   // Forward speed is kept.
   EXPECT_FLOAT_EQ(hb[0], -ha[0]);  // Sideways flips.
   EXPECT_EQ(cb[0], ca[1]);
+}
+
+TEST(TrainingSet, SamplesTheRealWindowOfAContentInAnotherStyle) {
+  const TrainingSet& data = sample_training_set();
+  const FeatureCache& cache = data.cache();
+  const auto label = [](const std::vector<std::string>& names, const std::string& name) {
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const int run = label(cache.contents, "run");
+  const int elderly = label(cache.styles, "elderly"), youthful = label(cache.styles, "youthful");
+  int run_elderly = -1;
+  for (size_t i = 0; i < cache.clips.size(); ++i) {
+    if (cache.clips[i].name == "dataset-2_run_elderly_004") run_elderly = static_cast<int>(i);
+  }
+  ASSERT_GE(run_elderly, 0);
+  std::mt19937 rng(3);
+  const auto [b, found] = data.sample_matching(rng, {{run, elderly, false}, {run, elderly, true}, {run, youthful, false}},
+                                               Split::kTrain);
+  // The samples hold no youthful run: that request is marked missing and left zero.
+  EXPECT_TRUE(torch::equal(found, torch::tensor({1.f, 1.f, 0.f})));
+  EXPECT_EQ(b.features[2].abs().sum().item<float>(), 0.f);
+  EXPECT_TRUE(b.mirrored[1].item<bool>());
+  // The others are windows of the one elderly run, mirrored as asked.
+  const auto is_window_of = [&](const torch::Tensor& window, bool mirrored) {
+    std::vector<float> f(60 * 252), h(240), c(120);
+    for (int start = 0; start + 60 <= cache.clips[run_elderly].frames; ++start) {
+      data.window_into(run_elderly, start, mirrored, f.data(), h.data(), c.data());
+      if (torch::equal(torch::from_blob(f.data(), {60, 252}), window)) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(is_window_of(b.features[0], false));
+  EXPECT_TRUE(is_window_of(b.features[1], true));
 }
 
 TEST(Training, ContactNetLossFallsAndTrainingResumes) {
