@@ -42,6 +42,7 @@ add_library(motionstyle_core
   nn/transfer_net.cpp
   train/model_report.cpp
   train/model_trainers.cpp
+  train/posture_loss.cpp
   train/trainer.cpp
   train/training_set.cpp
   train/transfer_trainer.cpp

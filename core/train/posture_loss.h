@@ -1,0 +1,31 @@
+// The posture of a window as a posture-only style classifier sees it, and a loss on it: per
+// joint, the mean and the spread over the window of its local-frame position (relative to the
+// hips' ground point, in the body's facing frame). Velocities and root motion are left out on
+// purpose: this is what must change for a style to read in a still frame.
+#pragma once
+
+#include <torch/torch.h>
+
+#include "core/motion/features.h"
+
+namespace motionstyle {
+
+class PostureMeasure {
+ public:
+  // `features`: the training set's normalisation statistics, to read positions back in cm.
+  explicit PostureMeasure(const NormalizationStats& features);
+
+  // Normalised features [B, T, F] -> [B, 2, J, 3]: per joint and axis, the mean and the
+  // standard deviation over time of the local-frame position, in cm.
+  torch::Tensor statistics(const torch::Tensor& features) const;
+
+ private:
+  torch::Tensor position_mean_, position_std_;  // [1, 1, J, 3] each.
+};
+
+// Mean absolute difference of two windows' posture statistics (from PostureMeasure), in units of
+// 10 cm, averaged over the windows whose `weight` ([B], 0 or 1) is 1; 0 if none is.
+torch::Tensor posture_loss(const torch::Tensor& statistics, const torch::Tensor& target_statistics,
+                           const torch::Tensor& weight);
+
+}  // namespace motionstyle
