@@ -21,7 +21,8 @@ const char* kUsage =
     "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
-    "                         [--style-weight F]\n"
+    "                         [--style-weight F] [--init FILE] [--checkpoint-every N]\n"
+    "                         [--log-every N] [--autocast-bf16]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content. Writes the binary feature cache.\n"
     "  MODEL: contact_net | style_classifier | manifold | transfer_net (last: it needs the\n"
@@ -30,6 +31,10 @@ const char* kUsage =
     "    and writes the finished model to --out (default models/default) with its validation\n"
     "    metrics. Losses go to DIR/MODEL_loss.csv. --beta: the manifold's KL weight;\n"
     "    --style-weight: the transfer net's L_style weight (default 0, as in the paper).\n"
+    "    --init: a model file to start from (fine-tuning) when there is no checkpoint to\n"
+    "    resume; steps count from 0. --checkpoint-every: steps between checkpoints with\n"
+    "    optimiser state (default 500). --autocast-bf16: run the forward passes under CPU\n"
+    "    autocast to bfloat16 (measure first; fp32 is the default).\n"
     "  report --models DIR --cache FILE [--samples N]: the model card's figures on the\n"
     "    validation split, as JSON.\n";
 
@@ -111,6 +116,10 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--threads" && has_value) threads = std::stoi(args[++i]);
     else if (a == "--beta" && has_value) beta = std::stod(args[++i]);
     else if (a == "--style-weight" && has_value) style_weight = std::stod(args[++i]);
+    else if (a == "--init" && has_value) options.init_weights = args[++i];
+    else if (a == "--checkpoint-every" && has_value) options.checkpoint_every = std::stoi(args[++i]);
+    else if (a == "--log-every" && has_value) options.log_every = std::stoi(args[++i]);
+    else if (a == "--autocast-bf16") options.autocast_bf16 = true;
     else {
       std::cerr << "motionstyle-train " << model << ": unexpected argument '" << a << "'\n" << kUsage;
       return 2;

@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
+
+#include <ATen/autocast_mode.h>
 #include <nlohmann/json.hpp>
 
 #include "core/motion/features.h"
@@ -21,6 +24,27 @@ std::string duration_text(double seconds) {
   else std::snprintf(buffer, sizeof buffer, "%dm%02ds", s / 60, s % 60);
   return buffer;
 }
+
+// CPU autocast to bfloat16 for as long as it lives (a no-op when not enabled).
+class ScopedBf16Autocast {
+ public:
+  explicit ScopedBf16Autocast(bool enabled) : enabled_(enabled) {
+    if (!enabled_) return;
+    at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
+    at::autocast::set_cpu_enabled(true);
+    at::autocast::increment_nesting();
+  }
+  ~ScopedBf16Autocast() {
+    if (!enabled_) return;
+    if (at::autocast::decrement_nesting() == 0) at::autocast::clear_cache();
+    at::autocast::set_cpu_enabled(false);
+  }
+  ScopedBf16Autocast(const ScopedBf16Autocast&) = delete;
+  ScopedBf16Autocast& operator=(const ScopedBf16Autocast&) = delete;
+
+ private:
+  bool enabled_;
+};
 
 // Constant, then a linear decay over the last fifth of training.
 double scheduled_rate(double base, int64_t step, int64_t total) {
@@ -70,6 +94,17 @@ Result<std::string> run_training(ModelTrainer& trainer, const TrainingSet& data,
     wall_seconds = training.value("wall_seconds", 0.0);
     std::fprintf(stderr, "%s: resuming at step %lld of %lld\n", trainer.tag().c_str(),
                  static_cast<long long>(step), static_cast<long long>(options.steps));
+  } else if (!options.init_weights.empty()) {
+    auto info = nn::read_checkpoint_info(options.init_weights);
+    if (!info.ok()) return info.status();
+    if (info.value().data_hash != data.cache().data_hash) {
+      return Status::Error(options.init_weights + " was trained on other data (hash " + info.value().data_hash + ")");
+    }
+    if (Status s = nn::load_checkpoint_weights(options.init_weights, trainer.tag(), trainer.module()); !s.ok()) {
+      return s;
+    }
+    std::fprintf(stderr, "%s: starting from the weights of %s (%lld steps there)\n", trainer.tag().c_str(),
+                 options.init_weights.c_str(), static_cast<long long>(info.value().steps));
   }
 
   std::ofstream log(loss_log, std::ios::app);
@@ -81,6 +116,8 @@ Result<std::string> run_training(ModelTrainer& trainer, const TrainingSet& data,
     nn::CheckpointInfo info = checkpoint_info_for(data, trainer.tag(), trainer.hyper_parameters());
     info.steps = step;
     nlohmann::json training = {{"wall_seconds", wall_seconds}, {"seed", options.seed},
+                               {"init_weights", options.init_weights},
+                               {"autocast_bf16", options.autocast_bf16},
                                {"batch", options.batch}, {"learning_rate", options.learning_rate},
                                {"threads", torch::get_num_threads()}};
     for (const auto& [name, value] : last) training["final_losses"][name] = value;
@@ -97,7 +134,12 @@ Result<std::string> run_training(ModelTrainer& trainer, const TrainingSet& data,
       static_cast<torch::optim::AdamOptions&>(group.options())
           .lr(scheduled_rate(options.learning_rate, step, options.steps));
     }
-    auto [total, losses] = trainer.loss(data, rng, options.batch, static_cast<double>(step) / options.steps);
+    torch::Tensor total;
+    Losses losses;
+    {
+      ScopedBf16Autocast autocast(options.autocast_bf16);
+      std::tie(total, losses) = trainer.loss(data, rng, options.batch, static_cast<double>(step) / options.steps);
+    }
     optimizer.zero_grad();
     total.backward();
     torch::nn::utils::clip_grad_norm_(trainer.parameters(), 1.0);

@@ -23,6 +23,11 @@ struct TrainerOptions {
   uint64_t seed = 1;
   int log_every = 50;
   int checkpoint_every = 500;
+  // A model file of the same tag to take the weights from when there is no checkpoint to
+  // resume (fine-tuning); the step count and the optimiser start afresh. Empty: random init.
+  std::string init_weights;
+  // Forward passes and losses under CPU autocast to bfloat16 (weights and optimiser stay fp32).
+  bool autocast_bf16 = false;
 };
 
 using Losses = std::vector<std::pair<std::string, double>>;
@@ -43,7 +48,8 @@ class ModelTrainer {
   virtual std::string evaluate(const TrainingSet& data) = 0;
 };
 
-// Trains to `options.steps`, resuming from work_dir/<tag>.ckpt if it is there; writes the
+// Trains to `options.steps`, resuming from work_dir/<tag>.ckpt if it is there (otherwise
+// starting from options.init_weights if given); writes the
 // final model to out_dir/<tag>.ckpt. Returns the final validation metrics (JSON).
 Result<std::string> run_training(ModelTrainer& trainer, const TrainingSet& data,
                                  const TrainerOptions& options);
