@@ -21,8 +21,8 @@ const char* kUsage =
     "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
-    "                         [--style-weight F] [--init FILE] [--checkpoint-every N]\n"
-    "                         [--log-every N] [--autocast-bf16]\n"
+    "                         [--style-weight F] [--posture-weight F] [--init FILE]\n"
+    "                         [--checkpoint-every N] [--log-every N] [--autocast-bf16]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content. Writes the binary feature cache.\n"
     "  MODEL: contact_net | style_classifier | manifold | transfer_net (last: it needs the\n"
@@ -30,11 +30,12 @@ const char* kUsage =
     "    split, resuming from DIR/MODEL.ckpt (default work dir: build/training) if present,\n"
     "    and writes the finished model to --out (default models/default) with its validation\n"
     "    metrics. Losses go to DIR/MODEL_loss.csv. --beta: the manifold's KL weight;\n"
-    "    --style-weight: the transfer net's L_style weight (default 0, as in the paper).\n"
-    "    --init: a model file to start from (fine-tuning) when there is no checkpoint to\n"
-    "    resume; steps count from 0. --checkpoint-every: steps between checkpoints with\n"
-    "    optimiser state (default 500). --autocast-bf16: run the forward passes under CPU\n"
-    "    autocast to bfloat16 (measure first; fp32 is the default).\n"
+    "    --style-weight: the transfer net's L_style weight (default 0, as in the paper);\n"
+    "    --posture-weight: its supervised posture loss against the real clip of the content in\n"
+    "    the target style (default 0). --init: a model file to start from (fine-tuning) when\n"
+    "    there is no checkpoint to resume; steps count from 0. --checkpoint-every: steps\n"
+    "    between checkpoints with optimiser state (default 500). --autocast-bf16: run the\n"
+    "    forward passes under CPU autocast to bfloat16 (measure first; fp32 is the default).\n"
     "  report --models DIR --cache FILE [--samples N]: the model card's figures on the\n"
     "    validation split, as JSON.\n";
 
@@ -101,7 +102,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
   options.out_dir = "models/default";
   int threads = 2;
   double beta = 1e-3;
-  double style_weight = 0.0;
+  TransferLossWeights transfer_weights;
   bool steps_given = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -115,7 +116,8 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--seed" && has_value) options.seed = std::stoull(args[++i]);
     else if (a == "--threads" && has_value) threads = std::stoi(args[++i]);
     else if (a == "--beta" && has_value) beta = std::stod(args[++i]);
-    else if (a == "--style-weight" && has_value) style_weight = std::stod(args[++i]);
+    else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
+    else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
     else if (a == "--init" && has_value) options.init_weights = args[++i];
     else if (a == "--checkpoint-every" && has_value) options.checkpoint_every = std::stoi(args[++i]);
     else if (a == "--log-every" && has_value) options.log_every = std::stoi(args[++i]);
@@ -161,7 +163,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
       std::cerr << "motionstyle-train: the models in " << options.out_dir << " were trained on other data\n";
       return 1;
     }
-    trainer = make_transfer_net_trainer({}, frozen.value(), style_weight);
+    trainer = make_transfer_net_trainer({}, frozen.value(), transfer_weights);
     if (!steps_given) options.steps = 5000;
     options.batch = std::min(options.batch, 16);
     options.learning_rate = std::min(options.learning_rate, 5e-4);

@@ -1,10 +1,13 @@
 #include "core/train/transfer_trainer.h"
 
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 #include "core/nn/hip_path.h"
 #include "core/nn/model_options.h"
 #include "core/train/network_trainer.h"
+#include "core/train/posture_loss.h"
 
 namespace motionstyle {
 namespace {
@@ -18,8 +21,8 @@ struct Motion {
 class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
  public:
   TransferNetTrainer(const nn::TransferNetOptions& o, std::shared_ptr<const nn::ModelBundle> frozen,
-                     double style_weight)
-      : NetworkTrainer("transfer_net", nn::TransferNet(o)), frozen_(std::move(frozen)), style_weight_(style_weight) {
+                     const TransferLossWeights& weights)
+      : NetworkTrainer("transfer_net", nn::TransferNet(o)), frozen_(std::move(frozen)), weights_(weights) {
     for (auto& p : frozen_->manifold()->parameters()) p.set_requires_grad(false);
     for (auto& p : frozen_->contact_net()->parameters()) p.set_requires_grad(false);
     const auto& scale = frozen_->hip_scale();
@@ -28,7 +31,8 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
 
   std::string hyper_parameters() const override {
     auto j = nlohmann::json::parse(nn::to_json(net_->options()));
-    j["style_weight"] = style_weight_;
+    j["style_weight"] = weights_.style;
+    j["posture_weight"] = weights_.posture;
     return j.dump();
   }
 
@@ -63,13 +67,23 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     torch::Tensor total = rec + 0.5 * cyc + 0.5 * tj + 0.5 * ctt;
     Losses losses{{"rec", rec.item<double>()}, {"cyc", cyc.item<double>()}, {"tj", tj.item<double>()},
                   {"ctt", ctt.item<double>()}};
-    if (style_weight_ > 0) {
+    {
+      // The real performance of the content in the style clip's style; its mirroring follows
+      // the content's (a mirrored left-hand wave is a right-hand one). Logged even at weight 0.
+      const auto [target, found] = data.sample_matching(rng, pair_requests(content_batch, style_batch), Split::kTrain);
+      const PostureMeasure& measure = posture_measure(data);
+      const torch::Tensor posture =
+          posture_loss(measure.statistics(out.features), measure.statistics(target.features).detach(), found);
+      if (weights_.posture > 0) total = total + weights_.posture * posture;
+      losses.emplace_back("posture", posture.item<double>());
+    }
+    if (weights_.style > 0) {
       // L_style (Eq. 4): Gram matrices of the manifold encoder's latent of the output and of s.
       const torch::Tensor style = (gram(frozen_->manifold()->encode(out.features, out.hip).mean) -
                                    gram(frozen_->manifold()->encode(s.features, s.hip).mean))
                                       .pow(2)
                                       .mean();
-      total = total + style_weight_ * style;
+      total = total + weights_.style * style;
       losses.emplace_back("style", style.item<double>());
     }
     losses.insert(losses.begin(), {"total", total.item<double>()});
@@ -79,6 +93,12 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     // Validation pairs: each window as content, restyled by the window `half` places on.
     const auto batches = data.sequential(Split::kValidation, 32);
     double style_hits = 0, pairs = 0, rec = 0, tj = 0;
+    // Posture against a real validation window of the content in the target style, for the
+    // output, for the content itself (what leaving it unchanged scores) and for another real
+    // window of that pair (the floor: windows of one pair differ too).
+    std::mt19937 rng(7);
+    double posture_out = 0, posture_content = 0, posture_real = 0, posture_pairs = 0;
+    const PostureMeasure& measure = posture_measure(data);
     for (size_t k = 0; k < batches.size(); ++k) {
       const WindowBatch& cb = batches[k];
       const WindowBatch& sb = batches[(k + batches.size() / 2) % batches.size()];
@@ -91,15 +111,43 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       rec += (generate(c, c, c).features - c.features).abs().mean().item<double>() * n;
       tj += (out.hip - c.hip).pow(2).mean().item<double>() * n;
       pairs += static_cast<double>(n);
+      const auto [target, found] = data.sample_matching(rng, pair_requests(cb, sb, n), Split::kValidation);
+      const torch::Tensor target_statistics = measure.statistics(target.features);
+      const double matched = found.sum().item<double>();
+      posture_out += 10.0 * posture_loss(measure.statistics(out.features), target_statistics, found).item<double>() * matched;
+      posture_content += 10.0 * posture_loss(measure.statistics(c.features), target_statistics, found).item<double>() * matched;
+      const auto [other, other_found] = data.sample_matching(rng, pair_requests(cb, sb, n), Split::kValidation);
+      posture_real += 10.0 * posture_loss(measure.statistics(other.features), target_statistics, found * other_found).item<double>() * matched;
+      posture_pairs += matched;
     }
     return nlohmann::json{{"style_accuracy", style_hits / std::max(1.0, pairs)},
                           {"reconstruction_l1", rec / std::max(1.0, pairs)},
                           {"hip_mse", tj / std::max(1.0, pairs)},
+                          {"posture_error_cm", posture_out / std::max(1.0, posture_pairs)},
+                          {"posture_error_content_cm", posture_content / std::max(1.0, posture_pairs)},
+                          {"posture_error_real_cm", posture_real / std::max(1.0, posture_pairs)},
                           {"pairs", pairs}}
         .dump();
   }
 
  private:
+  // For each of the first `n` (all if -1) pairs: the content's content and mirroring, the style's style.
+  static std::vector<WindowRequest> pair_requests(const WindowBatch& content, const WindowBatch& style,
+                                                  int64_t n = -1) {
+    if (n < 0) n = content.contents.size(0);
+    std::vector<WindowRequest> requests;
+    for (int64_t i = 0; i < n; ++i) {
+      requests.push_back({static_cast<int>(content.contents[i].item<int64_t>()),
+                          static_cast<int>(style.styles[i].item<int64_t>()), content.mirrored[i].item<bool>()});
+    }
+    return requests;
+  }
+
+  const PostureMeasure& posture_measure(const TrainingSet& data) {
+    if (!posture_measure_) posture_measure_.emplace(data.feature_stats());
+    return *posture_measure_;
+  }
+
   // [B, K, L] latent tokens -> [B, L, L] Gram matrix, averaged over the tokens.
   static torch::Tensor gram(const torch::Tensor& latent) {
     return torch::matmul(latent.transpose(1, 2), latent) / static_cast<double>(latent.size(1));
@@ -119,7 +167,8 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   }
 
   std::shared_ptr<const nn::ModelBundle> frozen_;
-  double style_weight_;
+  TransferLossWeights weights_;
+  std::optional<PostureMeasure> posture_measure_;  // Built on first use, from the data's statistics.
   torch::Tensor hip_scale_;
   int64_t step_ = 0;
 };
@@ -128,8 +177,8 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
 
 std::unique_ptr<ModelTrainer> make_transfer_net_trainer(const nn::TransferNetOptions& options,
                                                         std::shared_ptr<const nn::ModelBundle> frozen,
-                                                        double style_weight) {
-  return std::make_unique<TransferNetTrainer>(options, std::move(frozen), style_weight);
+                                                        const TransferLossWeights& weights) {
+  return std::make_unique<TransferNetTrainer>(options, std::move(frozen), weights);
 }
 
 }  // namespace motionstyle

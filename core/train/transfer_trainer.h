@@ -1,5 +1,6 @@
 // Training the transfer network against the frozen manifold decoder and contact net, with the
-// paper's losses (Eq. 1-5): L = L_rec + 0.5 L_cyc + 0.5 L_tj + 0.5 L_ctt, alpha_tj = 0.2.
+// paper's losses (Eq. 1-5): L = L_rec + 0.5 L_cyc + 0.5 L_tj + 0.5 L_ctt, alpha_tj = 0.2, plus
+// optional terms weighted by TransferLossWeights.
 #pragma once
 
 #include <memory>
@@ -10,11 +11,18 @@
 
 namespace motionstyle {
 
+struct TransferLossWeights {
+  // > 0 adds the paper's L_style (Eq. 4) with this weight; the paper's tables leave it out.
+  double style = 0.0;
+  // > 0 adds the supervised posture loss: the output of (content c in style s1, style clip of
+  // style s2) against a real window of c performed in s2 (the data is a grid of contents x
+  // styles), compared by posture statistics (core/train/posture_loss.h).
+  double posture = 0.0;
+};
+
 // `frozen` supplies the manifold decoder, f_delta and (for evaluation) the style classifier.
-// `style_weight` > 0 adds the paper's L_style (Eq. 4) with that weight; the paper's tables
-// leave it out.
 std::unique_ptr<ModelTrainer> make_transfer_net_trainer(const nn::TransferNetOptions& options,
                                                         std::shared_ptr<const nn::ModelBundle> frozen,
-                                                        double style_weight = 0.0);
+                                                        const TransferLossWeights& weights = {});
 
 }  // namespace motionstyle
