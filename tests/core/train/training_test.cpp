@@ -80,34 +80,36 @@ TEST(TrainingSet, NormalisesWithTrainingStatisticsAndMirrorsConsistently) {
 TEST(TrainingSet, SamplesTheRealWindowOfAContentInAnotherStyle) {
   const TrainingSet& data = sample_training_set();
   const FeatureCache& cache = data.cache();
-  const auto label = [](const std::vector<std::string>& names, const std::string& name) {
-    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
-  };
-  const int run = label(cache.contents, "run");
-  const int elderly = label(cache.styles, "elderly"), youthful = label(cache.styles, "youthful");
-  int run_elderly = -1;
-  for (size_t i = 0; i < cache.clips.size(); ++i) {
-    if (cache.clips[i].name == "dataset-2_run_elderly_004") run_elderly = static_cast<int>(i);
+  // A pair that has a training clip (each sample is the only clip of its pair), and a style
+  // in which the samples hold no clip of that content.
+  const int clip = data.clips(Split::kTrain)[0];
+  const int content = cache.clips[clip].content, style = cache.clips[clip].style;
+  int missing_style = -1;
+  for (int s = 0; s < static_cast<int>(cache.styles.size()) && missing_style < 0; ++s) {
+    missing_style = s;
+    for (const CachedClip& c : cache.clips) {
+      if (c.content == content && c.style == s) missing_style = -1;
+    }
   }
-  ASSERT_GE(run_elderly, 0);
+  ASSERT_GE(missing_style, 0);
   std::mt19937 rng(3);
-  const auto [b, found] = data.sample_matching(rng, {{run, elderly, false}, {run, elderly, true}, {run, youthful, false}},
-                                               Split::kTrain);
-  // The samples hold no youthful run: that request is marked missing and left zero.
+  const auto [b, found] = data.sample_matching(
+      rng, {{content, style, false}, {content, style, true}, {content, missing_style, false}}, Split::kTrain);
   EXPECT_TRUE(torch::equal(found, torch::tensor({1.f, 1.f, 0.f})));
   EXPECT_EQ(b.features[2].abs().sum().item<float>(), 0.f);
   EXPECT_TRUE(b.mirrored[1].item<bool>());
-  // The others are windows of the one elderly run, mirrored as asked.
-  const auto is_window_of = [&](const torch::Tensor& window, bool mirrored) {
+  EXPECT_EQ(b.styles[2].item<int64_t>(), missing_style);
+  // The others are windows of that clip, mirrored as asked.
+  const auto is_window_of_clip = [&](const torch::Tensor& window, bool mirrored) {
     std::vector<float> f(60 * 252), h(240), c(120);
-    for (int start = 0; start + 60 <= cache.clips[run_elderly].frames; ++start) {
-      data.window_into(run_elderly, start, mirrored, f.data(), h.data(), c.data());
+    for (int start = 0; start + 60 <= cache.clips[clip].frames; ++start) {
+      data.window_into(clip, start, mirrored, f.data(), h.data(), c.data());
       if (torch::equal(torch::from_blob(f.data(), {60, 252}), window)) return true;
     }
     return false;
   };
-  EXPECT_TRUE(is_window_of(b.features[0], false));
-  EXPECT_TRUE(is_window_of(b.features[1], true));
+  EXPECT_TRUE(is_window_of_clip(b.features[0], false));
+  EXPECT_TRUE(is_window_of_clip(b.features[1], true));
 }
 
 TEST(Training, ContactNetLossFallsAndTrainingResumes) {
