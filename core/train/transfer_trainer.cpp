@@ -16,6 +16,7 @@ namespace {
 struct Motion {
   torch::Tensor features;  // [B, T, F]
   torch::Tensor hip;       // [B, T, 4]
+  torch::Tensor latent;    // [B, K, L] the manifold latent it was decoded from (generated motions only).
 };
 
 class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
@@ -40,8 +41,8 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
                                         double) override {
     const WindowBatch content_batch = data.sample(rng, batch, Split::kTrain, 0.5);
     const WindowBatch style_batch = data.sample(rng, batch, Split::kTrain, 0.5);
-    const Motion c{content_batch.features, content_batch.hip};
-    const Motion s{style_batch.features, style_batch.hip};
+    const Motion c{content_batch.features, content_batch.hip, {}};
+    const Motion s{style_batch.features, style_batch.hip, {}};
     // z_ct comes alternately from the style and the content clip (the paper's §3.3).
     const bool timing_from_style = (step_++ % 2) == 1;
     const Motion& timing_source = timing_from_style ? s : c;
@@ -72,8 +73,12 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       // the content's (a mirrored left-hand wave is a right-hand one). Logged even at weight 0.
       const auto [target, found] = data.sample_matching(rng, pair_requests(content_batch, style_batch), Split::kTrain);
       const PostureMeasure& measure = posture_measure(data);
+      // Posture is the latent's to carry: decoded from a fixed H, this loss cannot buy posture
+      // by changing the hip velocity (the manifold poses a run from running speed), which would
+      // fight the path and timing losses; measured at 150 steps, H's error grew 35% without this.
+      const torch::Tensor posed = frozen_->manifold()->decode(out.hip.detach(), out.latent);
       const torch::Tensor posture =
-          posture_loss(measure.statistics(out.features), measure.statistics(target.features).detach(), found);
+          posture_loss(measure.statistics(posed), measure.statistics(target.features).detach(), found);
       if (weights_.posture > 0) total = total + weights_.posture * posture;
       losses.emplace_back("posture", posture.item<double>());
     }
@@ -103,8 +108,8 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       const WindowBatch& cb = batches[k];
       const WindowBatch& sb = batches[(k + batches.size() / 2) % batches.size()];
       const int64_t n = std::min(cb.hip.size(0), sb.hip.size(0));
-      const Motion c{cb.features.slice(0, 0, n), cb.hip.slice(0, 0, n)};
-      const Motion s{sb.features.slice(0, 0, n), sb.hip.slice(0, 0, n)};
+      const Motion c{cb.features.slice(0, 0, n), cb.hip.slice(0, 0, n), {}};
+      const Motion s{sb.features.slice(0, 0, n), sb.hip.slice(0, 0, n), {}};
       const Motion out = generate(s, c, c);
       style_hits += (frozen_->style_classifier()->forward(out.features).argmax(1) == sb.styles.slice(0, 0, n))
                         .sum().item<double>();
@@ -163,7 +168,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
                             net_->encode_contact_timing(contact_probability(timing.hip), timing.hip),
                             net_->encode_trajectory(trajectory.hip)};
     const nn::TransferOutput out = net_->decode(codes, trajectory.hip.size(1));
-    return {frozen_->manifold()->decode(out.hip, out.latent), out.hip};
+    return {frozen_->manifold()->decode(out.hip, out.latent), out.hip, out.latent};
   }
 
   std::shared_ptr<const nn::ModelBundle> frozen_;
