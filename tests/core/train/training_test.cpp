@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -74,6 +75,41 @@ TEST(TrainingSet, NormalisesWithTrainingStatisticsAndMirrorsConsistently) {
   EXPECT_FLOAT_EQ(hb[2], ha[2]);   // Forward speed is kept.
   EXPECT_FLOAT_EQ(hb[0], -ha[0]);  // Sideways flips.
   EXPECT_EQ(cb[0], ca[1]);
+}
+
+TEST(TrainingSet, SamplesTheRealWindowOfAContentInAnotherStyle) {
+  const TrainingSet& data = sample_training_set();
+  const FeatureCache& cache = data.cache();
+  // A pair that has a training clip (each sample is the only clip of its pair), and a style
+  // in which the samples hold no clip of that content.
+  const int clip = data.clips(Split::kTrain)[0];
+  const int content = cache.clips[clip].content, style = cache.clips[clip].style;
+  int missing_style = -1;
+  for (int s = 0; s < static_cast<int>(cache.styles.size()) && missing_style < 0; ++s) {
+    missing_style = s;
+    for (const CachedClip& c : cache.clips) {
+      if (c.content == content && c.style == s) missing_style = -1;
+    }
+  }
+  ASSERT_GE(missing_style, 0);
+  std::mt19937 rng(3);
+  const auto [b, found] = data.sample_matching(
+      rng, {{content, style, false}, {content, style, true}, {content, missing_style, false}}, Split::kTrain);
+  EXPECT_TRUE(torch::equal(found, torch::tensor({1.f, 1.f, 0.f})));
+  EXPECT_EQ(b.features[2].abs().sum().item<float>(), 0.f);
+  EXPECT_TRUE(b.mirrored[1].item<bool>());
+  EXPECT_EQ(b.styles[2].item<int64_t>(), missing_style);
+  // The others are windows of that clip, mirrored as asked.
+  const auto is_window_of_clip = [&](const torch::Tensor& window, bool mirrored) {
+    std::vector<float> f(60 * 252), h(240), c(120);
+    for (int start = 0; start + 60 <= cache.clips[clip].frames; ++start) {
+      data.window_into(clip, start, mirrored, f.data(), h.data(), c.data());
+      if (torch::equal(torch::from_blob(f.data(), {60, 252}), window)) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(is_window_of_clip(b.features[0], false));
+  EXPECT_TRUE(is_window_of_clip(b.features[1], true));
 }
 
 TEST(Training, ContactNetLossFallsAndTrainingResumes) {
