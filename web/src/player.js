@@ -10,8 +10,14 @@ class Figure {
   constructor(scene, clip, color, shiftX) {
     this.clip = clip;
     this.shiftX = shiftX;
-    // Bones join each joint to its parent.
-    this.bones = clip.joints.map((j, i) => [j.parent, i]).filter(([p]) => p >= 0);
+    // Bones join each joint to its parent, except to a root that stays put on the floor (the
+    // Bandai-Namco rig's joint_Root): that is an anchor, not a bone. The characters are placed
+    // by the joint that carries the body (the root, or the anchor's child).
+    const first = framePositions(clip, 0), last = framePositions(clip, clip.frames.length - 1);
+    const anchored = clip.joints.length > 1 && first[0].every((v, i) => Math.abs(v - last[0][i]) < 1e-6) &&
+                     first[1].some((v, i) => Math.abs(v - last[1][i]) > 1e-3);
+    this.bones = clip.joints.map((j, i) => [j.parent, i]).filter(([p]) => p >= 0 && !(anchored && p === 0));
+    this.body = anchored ? 1 : 0;
     this.lineGeometry = new THREE.BufferGeometry();
     this.lineGeometry.setAttribute("position", new THREE.Float32BufferAttribute(new Float32Array(this.bones.length * 6), 3));
     this.pointGeometry = new THREE.BufferGeometry();
@@ -19,13 +25,16 @@ class Figure {
     this.lines = new THREE.LineSegments(this.lineGeometry, new THREE.LineBasicMaterial({ color }));
     this.points = new THREE.Points(this.pointGeometry, new THREE.PointsMaterial({ color, size: 5, sizeAttenuation: false }));
     scene.add(this.lines, this.points);
-    this.origin = framePositions(clip, 0)[0];
+    this.origin = first[this.body];
+    if (anchored) this.points.geometry.setDrawRange(1, clip.joints.length - 1);
   }
 
+  // Draws `frame`; returns where the body is (on the floor plane).
   show(frame) {
     const p = framePositions(this.clip, Math.min(frame, this.clip.frames.length - 1));
     // Both start above the same spot, side by side; each keeps its own path from there.
     const place = (q) => [q[0] - this.origin[0] + this.shiftX, q[1], q[2] - this.origin[2]];
+    const body = place(p[this.body]);
     const line = this.lineGeometry.attributes.position;
     this.bones.forEach(([a, b], k) => {
       line.setXYZ(2 * k, ...place(p[a]));
@@ -35,6 +44,7 @@ class Figure {
     const points = this.pointGeometry.attributes.position;
     p.forEach((q, j) => points.setXYZ(j, ...place(q)));
     points.needsUpdate = true;
+    return body;
   }
 
   dispose(scene) {
@@ -77,6 +87,8 @@ export class Player {
     this.figures = [new Figure(this.scene, input, 0x455a64, output ? -SIDE_BY_SIDE_CM / 2 : 0)];
     if (output) this.figures.push(new Figure(this.scene, output, 0xd84315, SIDE_BY_SIDE_CM / 2));
     this.time = 0;
+    this.controls.target.set(0, 90, 0);
+    this.camera.position.set(0, 160, 400);
     this.showTime();
   }
 
@@ -100,7 +112,16 @@ export class Player {
   }
 
   showTime() {
-    for (const f of this.figures) f.show(Math.floor(this.time / f.clip.frameTime + 1e-6));
+    const bodies = this.figures.map((f) => f.show(Math.floor(this.time / f.clip.frameTime + 1e-6)));
+    // The camera follows the characters along the floor, keeping the angle the user orbited to.
+    if (bodies.length) {
+      const x = bodies.reduce((a, b) => a + b[0], 0) / bodies.length;
+      const z = bodies.reduce((a, b) => a + b[2], 0) / bodies.length;
+      const move = new THREE.Vector3(x - this.controls.target.x, 0, z - this.controls.target.z);
+      this.controls.target.add(move);
+      this.camera.position.add(move);
+      this.controls.update();
+    }
     this.onFrame(this.frame);
   }
 

@@ -65,7 +65,7 @@ after(async () => {
 
 // Our page with its transfer run, and the console errors seen on the way.
 async function pageWithResult() {
-  const page = await browser.newPage({ acceptDownloads: true });
+  const page = await browser.newPage({ acceptDownloads: true, viewport: { width: 1320, height: 900 } });
   const errors = [];
   page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
   page.on("pageerror", (e) => errors.push(String(e)));
@@ -89,6 +89,11 @@ test("the page loads, runs a transfer and downloads exactly the API's answer", a
   assert.equal(downloaded, answer.motion.bvh);
   assert.match(await page.textContent("#figures"), /contact precision/);
   assert.deepEqual(errors, []);
+  // The README's picture of the page: MOTIONSTYLE_UPDATE_SCREENSHOT=1 writes it into docs/.
+  await page.waitForTimeout(1000);
+  const shot = process.env.MOTIONSTYLE_UPDATE_SCREENSHOT === "1" ? join(root, "docs", "figures", "web-page.png")
+                                                                 : join(tmpdir(), "motionstyle-web-page.png");
+  await page.screenshot({ path: shot });
   await page.close();
 });
 
