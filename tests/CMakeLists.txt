@@ -71,6 +71,11 @@ add_executable(motionstyle_server_tests
   server/server_test.cpp
 )
 target_link_libraries(motionstyle_server_tests PRIVATE motionstyle_server PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  # Under the sanitizers gcc 12 warns falsely inside libstdc++'s std::regex (which the contract
+  # and deployment tests use to read YAML); warnings are errors here.
+  target_compile_options(motionstyle_server_tests PRIVATE -Wno-maybe-uninitialized)
+endif()
 target_include_directories(motionstyle_server_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motionstyle_server_tests PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            MOTIONSTYLE_SERVER_BINARY="$<TARGET_FILE:motionstyle-server>")
