@@ -23,13 +23,6 @@ void HttpResponse::set_header(const std::string& name, const std::string& value)
   headers.emplace_back(name, value);
 }
 
-std::string HttpResponse::get_header_value(const std::string& name) const {
-  for (const auto& [key, value] : headers) {
-    if (strcasecmp(key.c_str(), name.c_str()) == 0) return value;
-  }
-  return "";
-}
-
 void HttpResponse::set_content(std::string content, const std::string& content_type) {
   body = std::move(content);
   set_header("Content-Type", content_type);

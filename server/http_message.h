@@ -36,8 +36,6 @@ struct HttpRequest {
   // The first value of header `name`, or "" when absent.
   std::string get_header_value(const std::string& name) const;
   bool has_header(const std::string& name) const { return headers.count(name) > 0; }
-  // True once the peer has closed its side of the connection.
-  bool client_gone() const { return peer_closed && peer_closed->load(); }
 };
 
 struct HttpResponse {
@@ -47,7 +45,6 @@ struct HttpResponse {
 
   // Replaces any header of that name.
   void set_header(const std::string& name, const std::string& value);
-  std::string get_header_value(const std::string& name) const;
   void set_content(std::string content, const std::string& content_type);
 };
 

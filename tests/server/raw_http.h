@@ -49,7 +49,6 @@ class RawConnection {
     }
     return true;
   }
-  void shutdown_writes() { ::shutdown(fd_, SHUT_WR); }
   // True when an answer (or the end of the stream) is waiting to be read.
   bool readable() {
     pollfd p{fd_, POLLIN, 0};
@@ -79,14 +78,6 @@ class RawConnection {
     }
   }
 
-  // True when the peer closes the connection within `timeout` (after any answer it sends).
-  bool closed_within(std::chrono::milliseconds timeout) {
-    const auto until = std::chrono::steady_clock::now() + timeout;
-    while (fill(until)) {
-    }
-    return eof_;
-  }
-
  private:
   // Reads what arrives before `until`; false on end of stream, error or timeout.
   bool fill(std::chrono::steady_clock::time_point until) {
@@ -96,16 +87,13 @@ class RawConnection {
     if (poll(&p, 1, static_cast<int>(left.count())) <= 0) return false;
     char chunk[65536];
     const ssize_t n = recv(fd_, chunk, sizeof chunk, 0);
-    if (n <= 0) {
-      eof_ = true;
-      return false;
-    }
+    if (n <= 0) return false;
     buffer_.append(chunk, static_cast<size_t>(n));
     return true;
   }
 
   int fd_ = -1;
-  bool connected_ = false, eof_ = false;
+  bool connected_ = false;
   std::string buffer_;
 };
 
