@@ -6,6 +6,7 @@ add_library(motionstyle_motion
   motion/body_joints.cpp
   motion/bvh_reader.cpp
   motion/bvh_writer.cpp
+  motion/channel_layout.cpp
   motion/clip.cpp
   motion/contacts.cpp
   motion/feature_mirror.cpp
@@ -14,9 +15,12 @@ add_library(motionstyle_motion
   motion/local_frame.cpp
   motion/message_text.cpp
   motion/mirror.cpp
+  motion/motion_import.cpp
   motion/resample.cpp
+  motion/rig_presets.cpp
   motion/rotation.cpp
   motion/skeleton.cpp
+  motion/up_axis.cpp
   motion/windows.cpp
   metrics/contact_metrics.cpp
   metrics/foot_skating.cpp

@@ -10,6 +10,7 @@ add_executable(motionstyle_tests
   core/metrics/trajectory_error_test.cpp
   core/motion/bvh_reader_test.cpp
   core/motion/bvh_writer_test.cpp
+  core/motion/channel_layout_test.cpp
   core/motion/contacts_test.cpp
   core/motion/feature_mirror_test.cpp
   core/motion/features_test.cpp
@@ -17,8 +18,10 @@ add_executable(motionstyle_tests
   core/motion/local_frame_test.cpp
   core/motion/mirror_test.cpp
   core/motion/resample_test.cpp
+  core/motion/rig_presets_test.cpp
   core/motion/rotation_test.cpp
   core/motion/skeleton_test.cpp
+  core/motion/up_axis_test.cpp
   core/motion/windows_test.cpp
   core/train/dataset_test.cpp
   core/train/feature_cache_test.cpp

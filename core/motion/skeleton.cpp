@@ -128,6 +128,12 @@ std::vector<int> Skeleton::children(int index) const {
   return out;
 }
 
+RawSkeleton Skeleton::ToRaw() const {
+  RawSkeleton raw;
+  for (const Joint& j : joints_) raw.joints.push_back({j.name, j.parent, j.offset, j.channels, j.end_site});
+  return raw;
+}
+
 std::string_view JointNameMap::user_name(std::string_view model_name) const {
   const auto it = model_to_user_.find(model_name);
   return it == model_to_user_.end() ? model_name : std::string_view(it->second);

@@ -64,6 +64,9 @@ class Skeleton {
   int find(std::string_view name) const;
   // Indices of each joint's children, in order.
   std::vector<int> children(int index) const;
+  // The editable description this was built from, in this skeleton's order: a skeleton is
+  // changed by editing it and building again.
+  RawSkeleton ToRaw() const;
 
  private:
   std::vector<Joint> joints_;

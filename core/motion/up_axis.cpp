@@ -1,0 +1,104 @@
+#include "core/motion/up_axis.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/motion/kinematics.h"
+
+namespace motionstyle {
+namespace {
+
+// A clear up direction is within ~35 degrees of an axis.
+constexpr double kClearAlignment = 0.82;
+
+// The rotation taking Z-up coordinates to Y-up ones: (x, y, z) -> (x, z, -y), a quarter turn
+// about X. Blender's exporter applies its inverse.
+const Quat kZUpToYUp = Quat::FromAxisAngle({1, 0, 0}, -M_PI / 2);
+
+Vec3 ankles_to_hips(const Clip& clip, const JointNameMap& names, Status* status) {
+  const Skeleton& skeleton = *clip.skeleton;
+  const int hips = skeleton.find(names.user_name("Hips"));
+  const int left = skeleton.find(names.user_name("Foot_L"));
+  const int right = skeleton.find(names.user_name("Foot_R"));
+  if (hips < 0 || left < 0 || right < 0) {
+    *status = Status::Error("cannot tell the up axis without the joints Hips, Foot_L and Foot_R");
+    return {};
+  }
+  const GlobalPoses poses = forward_kinematics(clip);
+  Vec3 sum;
+  for (int f = 0; f < poses.frames; ++f) {
+    const Vec3 feet = (poses.position(f, left) + poses.position(f, right)) * 0.5;
+    sum += poses.position(f, hips) - feet;
+  }
+  return sum;
+}
+
+std::string direction_name(const Vec3& v) {
+  const double a[3] = {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)};
+  const int axis = a[0] >= a[1] && a[0] >= a[2] ? 0 : a[1] >= a[2] ? 1 : 2;
+  const double component = axis == 0 ? v.x : axis == 1 ? v.y : v.z;
+  return std::string(component < 0 ? "-" : "+") + "XYZ"[axis];
+}
+
+}  // namespace
+
+std::string_view up_axis_name(UpAxis axis) {
+  switch (axis) {
+    case UpAxis::kY: return "y";
+    case UpAxis::kZ: return "z";
+    case UpAxis::kAuto: break;
+  }
+  return "auto";
+}
+
+std::optional<UpAxis> up_axis_from_name(std::string_view name) {
+  if (name == "auto") return UpAxis::kAuto;
+  if (name == "y" || name == "Y") return UpAxis::kY;
+  if (name == "z" || name == "Z") return UpAxis::kZ;
+  return std::nullopt;
+}
+
+std::string_view length_unit_name(LengthUnit unit) { return unit == LengthUnit::kMetres ? "m" : "cm"; }
+
+LengthUnit guess_length_unit(double hip_height) {
+  return hip_height < 3.0 ? LengthUnit::kMetres : LengthUnit::kCentimetres;
+}
+
+Result<UpAxis> detect_up_axis(const Clip& clip, const JointNameMap& names) {
+  Status status = Status::Ok();
+  const Vec3 up = ankles_to_hips(clip, names, &status);
+  if (!status.ok()) return status;
+  const double norm = length(up);
+  if (!(norm > 0)) return UpAxis::kY;
+  if (up.y / norm >= kClearAlignment) return UpAxis::kY;
+  if (up.z / norm >= kClearAlignment) return UpAxis::kZ;
+  if (std::fabs(up.x) / norm >= kClearAlignment || -up.y / norm >= kClearAlignment ||
+      -up.z / norm >= kClearAlignment) {
+    return Status::Error("the body stands along " + direction_name(up) +
+                         " (the hips are that way from the feet); the model takes Y-up or Z-up clips: "
+                         "turn it in your tool, or set up_axis to say which axis is up");
+  }
+  return UpAxis::kY;
+}
+
+Clip change_up_axis(const Clip& clip, UpAxis from, UpAxis to) {
+  if (from == to || from == UpAxis::kAuto || to == UpAxis::kAuto) return clip;
+  const Quat basis = from == UpAxis::kZ ? kZUpToYUp : conjugate(kZUpToYUp);
+  const Quat inverse = conjugate(basis);
+
+  RawSkeleton raw = clip.skeleton->ToRaw();
+  for (RawJoint& joint : raw.joints) {
+    joint.offset = rotate(basis, joint.offset);
+    if (joint.end_site) joint.end_site = rotate(basis, *joint.end_site);
+  }
+  auto skeleton = std::make_shared<const Skeleton>(Skeleton::Build(raw).value());
+
+  PoseSequence poses = decode_poses(clip);
+  for (size_t i = 0; i < poses.rotations.size(); ++i) {
+    poses.rotations[i] = normalized(basis * poses.rotations[i] * inverse);
+    poses.translations[i] = rotate(basis, poses.translations[i]);
+  }
+  return encode_poses(std::move(skeleton), poses);
+}
+
+}  // namespace motionstyle

@@ -1,0 +1,71 @@
+#include "core/motion/up_axis.h"
+
+#include <gtest/gtest.h>
+
+#include "core/motion/kinematics.h"
+#include "test_support.h"
+
+namespace motionstyle {
+namespace {
+
+// Blender 3.4's exports of dataset-2_walk_normal_001 (scripts/blender/make_fixtures.py).
+Clip blender_export(const std::string& name) {
+  auto clip = read_bvh_file(testing::source_path("tests/data/blender/" + name));
+  EXPECT_TRUE(clip.ok()) << clip.message();
+  return clip.value();
+}
+
+double largest_position_difference(const Clip& a, const Clip& b, int frames) {
+  const GlobalPoses pa = forward_kinematics(a), pb = forward_kinematics(b);
+  double worst = 0;
+  for (int f = 0; f < frames; ++f) {
+    for (int j = 0; j < pa.joints; ++j) worst = std::max(worst, length(pa.position(f, j) - pb.position(f, j)));
+  }
+  return worst;
+}
+
+TEST(UpAxis, TellsBlendersZUpExportFromAYUpClip) {
+  EXPECT_EQ(detect_up_axis(blender_export("walk_z_up.bvh")).value(), UpAxis::kZ);
+  EXPECT_EQ(detect_up_axis(blender_export("walk_y_up.bvh")).value(), UpAxis::kY);
+  for (const std::string& name : testing::sample_names()) {
+    EXPECT_EQ(detect_up_axis(testing::load_sample(name)).value(), UpAxis::kY) << name;
+  }
+}
+
+TEST(UpAxis, ZUpExportTurnedToYUpIsTheCapture) {
+  const Clip original = testing::load_sample("dataset-2_walk_normal_001");
+  const Clip turned = change_up_axis(blender_export("walk_z_up.bvh"), UpAxis::kZ, UpAxis::kY);
+  // Blender writes six decimals; every joint of every frame lands within 0.01 cm.
+  EXPECT_LT(largest_position_difference(turned, original, original.frames), 0.01);
+  EXPECT_NEAR(turned.skeleton->joint(1).offset.y, original.skeleton->joint(1).offset.y, 1e-5);
+}
+
+TEST(UpAxis, TurningThereAndBackGivesTheSameChannels) {
+  const Clip clip = blender_export("walk_z_up.bvh");
+  const Clip back = change_up_axis(change_up_axis(clip, UpAxis::kZ, UpAxis::kY), UpAxis::kY, UpAxis::kZ);
+  ASSERT_EQ(back.values.size(), clip.values.size());
+  EXPECT_LT(largest_position_difference(back, clip, clip.frames), 1e-6);
+  for (int j = 0; j < clip.skeleton->joint_count(); ++j) {
+    EXPECT_LT(length(back.skeleton->joint(j).offset - clip.skeleton->joint(j).offset), 1e-9);
+  }
+}
+
+TEST(UpAxis, RefusesAnUpsideDownBody) {
+  const Clip clip = testing::load_sample("dataset-2_walk_normal_001");
+  // Two quarter turns about X: +Y goes to +Z, then to -Y.
+  const Clip upside_down = change_up_axis(change_up_axis(clip, UpAxis::kY, UpAxis::kZ), UpAxis::kY, UpAxis::kZ);
+  const auto up = detect_up_axis(upside_down);
+  ASSERT_FALSE(up.ok());
+  EXPECT_NE(up.message().find("stands along -Y"), std::string::npos) << up.message();
+}
+
+TEST(UpAxis, NamesAndUnits) {
+  EXPECT_EQ(up_axis_from_name("z"), UpAxis::kZ);
+  EXPECT_EQ(up_axis_from_name("auto"), UpAxis::kAuto);
+  EXPECT_FALSE(up_axis_from_name("x"));
+  EXPECT_EQ(guess_length_unit(0.93), LengthUnit::kMetres);
+  EXPECT_EQ(guess_length_unit(93.0), LengthUnit::kCentimetres);
+}
+
+}  // namespace
+}  // namespace motionstyle
