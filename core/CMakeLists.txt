@@ -2,6 +2,7 @@
 # motionstyle_core (adds the networks and training, on libtorch). Arrows point one way.
 add_library(motionstyle_motion
   motion/analysis.cpp
+  motion/base64.cpp
   motion/text_file.cpp
   motion/body_joints.cpp
   motion/bvh_reader.cpp
@@ -11,6 +12,8 @@ add_library(motionstyle_motion
   motion/contacts.cpp
   motion/feature_mirror.cpp
   motion/features.cpp
+  motion/gltf_reader.cpp
+  motion/gltf_writer.cpp
   motion/kinematics.cpp
   motion/local_frame.cpp
   motion/message_text.cpp
@@ -31,7 +34,10 @@ add_library(motionstyle_motion
   train/feature_cache.cpp
 )
 target_include_directories(motionstyle_motion PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(motionstyle_motion PUBLIC Threads::Threads)
+# glTF files are parsed by Debian's tinygltf (libtinygltf-dev); answers are written by editing
+# the file's own JSON, so nothing else in it changes.
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(motionstyle_motion PUBLIC Threads::Threads PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 motionstyle_warnings(motionstyle_motion)
 
 add_library(motionstyle_core

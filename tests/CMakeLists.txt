@@ -14,6 +14,7 @@ add_executable(motionstyle_tests
   core/motion/contacts_test.cpp
   core/motion/feature_mirror_test.cpp
   core/motion/features_test.cpp
+  core/motion/gltf_test.cpp
   core/motion/kinematics_test.cpp
   core/motion/local_frame_test.cpp
   core/motion/mirror_test.cpp
@@ -26,7 +27,7 @@ add_executable(motionstyle_tests
   core/train/dataset_test.cpp
   core/train/feature_cache_test.cpp
 )
-target_link_libraries(motionstyle_tests PRIVATE motionstyle_client_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(motionstyle_tests PRIVATE motionstyle_client_lib nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(motionstyle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motionstyle_tests PRIVATE
   MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
