@@ -3,6 +3,7 @@ add_library(motionstyle_client_lib
   arguments.cpp
   inspect.cpp
   joint_map.cpp
+  motion_files.cpp
   request_bodies.cpp
   svg_plot.cpp
 )

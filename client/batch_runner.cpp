@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "client/arguments.h"
-#include "client/joint_map.h"
 #include "core/motion/text_file.h"
 
 namespace motionstyle {
@@ -82,10 +81,10 @@ void remove_partial_files(const fs::path& output) {
   }
 }
 
-JobOutcome run_job(const BatchJob& job, const fs::path& output, const nlohmann::json& joint_map, ServerPool& pool) {
+JobOutcome run_job(const BatchJob& job, const fs::path& output, const MotionFileOptions& options, ServerPool& pool) {
   JobOutcome outcome{job.row, job.output, "failed", "", 0, 0};
   const Clock::time_point start = Clock::now();
-  auto body = transfer_body(job.spec, joint_map);
+  auto body = transfer_body(job.spec, options);
   if (!body.ok()) {
     outcome.error = body.message();
     return outcome;
@@ -97,11 +96,17 @@ JobOutcome run_job(const BatchJob& job, const fs::path& output, const nlohmann::
     return outcome;
   }
   const nlohmann::json answer = nlohmann::json::parse(reply.body, nullptr, false);
-  if (!answer.is_object() || !answer.contains("motion") || !answer["motion"].value("bvh", nlohmann::json()).is_string()) {
+  if (!answer.is_object() || !answer.contains("motion")) {
     outcome.error = reply.server + " answered without a motion";
     return outcome;
   }
-  if (Status s = write_file_atomically(output.string(), answer["motion"]["bvh"].get<std::string>(), true); !s.ok()) {
+  // The output's extension picks its form: .glb for glTF, else BVH.
+  auto file = remote_answer_file(output.string(), answer["motion"], options.layout);
+  if (!file.ok()) {
+    outcome.error = reply.server + ": " + file.message();
+    return outcome;
+  }
+  if (Status s = write_file_atomically(output.string(), file.value(), true); !s.ok()) {
     outcome.error = s.message();
     return outcome;
   }
@@ -159,7 +164,7 @@ BatchSummary run_batch_jobs(const std::vector<BatchJob>& jobs, const BatchOption
   auto worker = [&] {
     for (size_t i = next++; i < pending.size(); i = next++) {
       const auto& [job, slot] = pending[i];
-      summary.jobs[slot] = run_job(*job, fs::path(options.out_dir) / job->output, options.joint_map, pool);
+      summary.jobs[slot] = run_job(*job, fs::path(options.out_dir) / job->output, options.motion, pool);
       progress.finished(summary.jobs[slot]);
     }
   };
@@ -176,10 +181,11 @@ namespace {
 const char* kBatchUsage =
     "usage: motionstyle batch MANIFEST --out-dir DIR [--server URL[,URL...]] [--concurrency N] [--range A-B]\n"
     "         [--api-key KEY] [--retries N] [--timeout SECONDS] [--progress bar|lines|none] [--summary FILE]\n"
-    "         [--joint-map MAP.json]\n"
-    "  MANIFEST: CSV with a header row, or a JSON list of objects, with the columns content, style (a BVH\n"
+    "         [--joint-map MAP.json] [--up-axis auto|y|z] [--rig NAME] [--channels input|rotations]\n"
+    "  MANIFEST: CSV with a header row, or a JSON list of objects, with the columns content, style (a clip\n"
     "  path or a style name), output (under DIR), and optionally style_weight, contact_weight,\n"
     "  trajectory_weight, speed_scale, trajectory. Rows count from 1; --range 11-20 runs those rows only.\n"
+    "  Clips are BVH, or glTF by extension (.glb, .gltf); an output ending .glb is written as GLB.\n"
     "  Jobs whose output exists are skipped, so running the same command again finishes a killed run.\n"
     "  A JSON summary goes to stdout (and to --summary FILE); the exit code is 1 if any job failed.\n"
     "  motionstyle batch MANIFEST --count checks the manifest and prints its number of rows.\n";
@@ -187,7 +193,7 @@ const char* kBatchUsage =
 
 int run_batch(const std::vector<std::string>& args) {
   Arguments a(args, {"--out-dir", "--server", "--concurrency", "--range", "--api-key", "--retries", "--timeout",
-                     "--progress", "--summary", "--joint-map"}, {"--count"});
+                     "--progress", "--summary", "--joint-map", "--up-axis", "--rig", "--channels"}, {"--count"});
   if (a.has("--help")) return std::cout << kBatchUsage, 0;
   BatchOptions options;
   options.concurrency = static_cast<int>(a.number("--concurrency", options.concurrency));
@@ -211,9 +217,9 @@ int run_batch(const std::vector<std::string>& args) {
   if (!target.ok()) return fail(target.message());
   options.servers = target.value().servers;
   options.api_key = target.value().api_key;
-  auto joint_map = read_joint_map_json(a.get("--joint-map"));
-  if (!joint_map.ok()) return fail(joint_map.message());
-  options.joint_map = joint_map.value();
+  auto motion = motion_file_options(a);
+  if (!motion.ok()) return fail(motion.message());
+  options.motion = motion.value();
   if (a.has("--range")) {
     auto range = parse_row_range(a.get("--range"));
     if (!range.ok()) return fail(range.message());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "client/batch_manifest.h"
+#include "client/motion_files.h"
 #include "client/server_pool.h"
 
 namespace motionstyle {
@@ -18,7 +19,7 @@ enum class ProgressStyle { kBar, kLines, kNone };
 struct BatchOptions {
   std::vector<std::string> servers;  // Base URLs; jobs go round-robin.
   std::string api_key;
-  nlohmann::json joint_map;  // The rig's joint names (an object), or null: sent with every clip.
+  MotionFileOptions motion;  // --up-axis, --rig, --channels, --joint-map: sent with every clip.
   std::string out_dir;
   int concurrency = 4;  // Requests in flight at once.
   int first_row = 1;    // --range, both included.

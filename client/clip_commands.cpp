@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "client/arguments.h"
-#include "client/joint_map.h"
+#include "client/motion_files.h"
 #include "client/request_bodies.h"
 #include "client/server_pool.h"
 #include "core/motion/bvh.h"
@@ -21,8 +21,9 @@ namespace {
 
 using nlohmann::json;
 
-const std::vector<std::string> kCommonFlags = {"--models", "--joint-map", "--threads", "-o",
-                                               "--server", "--api-key", "--timeout", "--retries"};
+const std::vector<std::string> kCommonFlags = {"--models", "--joint-map", "--threads", "-o",       "--server",
+                                               "--api-key", "--timeout",   "--retries", "--up-axis", "--rig",
+                                               "--channels"};
 
 std::vector<std::string> with_common(std::vector<std::string> flags) {
   flags.insert(flags.end(), kCommonFlags.begin(), kCommonFlags.end());
@@ -31,8 +32,12 @@ std::vector<std::string> with_common(std::vector<std::string> flags) {
 
 const char* kWhereUsage =
     "  Where it runs: --server URL[,URL...] (or MOTIONSTYLE_SERVER) [--api-key KEY (or MOTIONSTYLE_API_KEY)]\n"
-    "  [--timeout SECONDS] [--retries N], or --local [--models DIR] [--threads N]; --joint-map MAP.json for\n"
-    "  a rig with other joint names.\n";
+    "  [--timeout SECONDS] [--retries N], or --local [--models DIR] [--threads N].\n"
+    "  Clips: BVH, or glTF 2.0 by extension (.glb, .gltf: the first skin's animation). An output ending\n"
+    "  .glb is written as GLB (a copy of the input's file when that was a .glb), else as BVH.\n"
+    "  --up-axis auto|y|z (auto: read off the body), --rig auto|bandai-namco|mixamo|cmu|unreal|rigify|blender,\n"
+    "  --joint-map MAP.json for a rig of other joint names, --channels input|rotations (the output BVH's\n"
+    "  layout: rotations for three.js and other readers that add OFFSET to position channels).\n";
 
 int usage_error(const std::string& command, const std::string& message, const char* usage) {
   std::cerr << "motionstyle " << command << ": " << message << "\n" << usage << kWhereUsage;
@@ -48,21 +53,23 @@ int fail(const std::string& command, const std::string& message) {
 struct Runner {
   std::string command;
   std::shared_ptr<const Stylizer> stylizer;  // --local
-  JointNameMap names;
   std::unique_ptr<ServerPool> pool;  // otherwise
-  json joint_map;
+  MotionFileOptions options;
   std::string error;
 
   bool local() const { return stylizer != nullptr; }
 
-  std::optional<MotionInput> read(const std::string& path) {
-    auto clip = read_bvh_file(path);
-    if (!clip.ok()) {
-      error = path + ": " + clip.message();
+  std::optional<LocalMotion> read(const std::string& path) {
+    auto motion = read_local_motion(path, options);
+    if (!motion.ok()) {
+      error = motion.message();
       return std::nullopt;
     }
-    return MotionInput{std::move(clip).value(), names};
+    return std::move(motion).value();
   }
+
+  // A clip file as a Motion object of a request body.
+  Result<json> body_motion(const std::string& path) const { return motion_body(path, options.joint_map); }
 
   // POSTs the body; the answer's JSON when the server said 200, else the error is set.
   std::optional<json> call(const std::string& path, Result<json> body) {
@@ -90,12 +97,10 @@ std::optional<Runner> open_runner(const std::string& command, Arguments& a) {
   retry.retries = static_cast<int>(a.number("--retries", retry.retries));
   const double timeout = a.number("--timeout", 600);
   if (!a.error().empty()) return fail(command, a.error()), std::nullopt;
+  auto options = motion_file_options(a);
+  if (!options.ok()) return fail(command, options.message()), std::nullopt;
+  r.options = options.value();
   if (a.has("--local")) {
-    if (a.has("--joint-map")) {
-      auto map = read_joint_map(a.get("--joint-map"));
-      if (!map.ok()) return fail(command, map.message()), std::nullopt;
-      r.names = map.value();
-    }
     nn::configure_threads(threads);
     auto stylizer = Stylizer::Load(a.get("--models", "models/default"));
     if (!stylizer.ok()) return fail(command, stylizer.message()), std::nullopt;
@@ -104,9 +109,6 @@ std::optional<Runner> open_runner(const std::string& command, Arguments& a) {
   }
   auto target = server_target(a, "");
   if (!target.ok()) return fail(command, target.message() + ", or --local to run the engine in-process"), std::nullopt;
-  auto map = read_joint_map_json(a.get("--joint-map"));
-  if (!map.ok()) return fail(command, map.message()), std::nullopt;
-  r.joint_map = map.value();
   r.pool = std::make_unique<ServerPool>(target.value().servers, target.value().api_key, timeout, retry);
   return r;
 }
@@ -123,9 +125,10 @@ ContactLabels contacts_from_json(const json& value) {
 }
 
 // Writes one result and says what it holds.
-int write_result(const std::string& command, const std::string& path, const std::string& bvh, const ContactLabels& contacts,
-                 int frames, double fps) {
-  if (Status s = write_file_atomically(path, bvh, true); !s.ok()) return fail(command, s.message());
+int write_result(const std::string& command, const std::string& path, const Result<std::string>& file,
+                 const ContactLabels& contacts, int frames, double fps) {
+  if (!file.ok()) return fail(command, file.message());
+  if (Status s = write_file_atomically(path, file.value(), true); !s.ok()) return fail(command, s.message());
   int steps[2] = {0, 0};
   for (size_t f = 1; f < contacts.size(); ++f)
     for (int foot = 0; foot < 2; ++foot) steps[foot] += contacts[f][foot] && !contacts[f - 1][foot];
@@ -134,24 +137,28 @@ int write_result(const std::string& command, const std::string& path, const std:
   return 0;
 }
 
-int write_result(const std::string& command, const std::string& path, const StylizedMotion& motion) {
-  return write_result(command, path, format_bvh(motion.clip), motion.contacts, motion.clip.frames, motion.clip.fps());
+// The engine's answer to `from`, in the form `path` asks for.
+int write_result(const Runner& r, const std::string& path, const StylizedMotion& motion, const LocalMotion& from) {
+  return write_result(r.command, path, local_answer_file(path, motion.clip, from, r.options.layout), motion.contacts,
+                      motion.clip.frames, motion.clip.fps());
 }
 
-// A server's stylized result: {"motion": {"bvh"}, "contacts", "frames", "fps"}.
-int write_result(const std::string& command, const std::string& path, const json& result) {
-  if (!result.contains("motion") || !result["motion"].contains("bvh") || !result["motion"]["bvh"].is_string()) {
-    return fail(command, "the server's answer has no motion");
-  }
-  return write_result(command, path, result["motion"]["bvh"].get<std::string>(), contacts_from_json(result.value("contacts", json())),
-                      result.value("frames", 0), result.value("fps", 0.0));
+// A server's stylized result: {"motion": {"bvh"} | {"gltf"}, "contacts", "frames", "fps"}.
+int write_result(const Runner& r, const std::string& path, const json& result) {
+  if (!result.contains("motion")) return fail(r.command, "the server's answer has no motion");
+  return write_result(r.command, path, remote_answer_file(path, result["motion"], r.options.layout),
+                      contacts_from_json(result.value("contacts", json())), result.value("frames", 0),
+                      result.value("fps", 0.0));
 }
 
-// The engine's form of a clip given by path, for --local.
-bool read_into(Runner& r, const std::string& path, MotionInput* out) {
+// The engine's form of a clip given by path, for --local; `file`, when given, keeps what it
+// takes to answer in the file's form.
+bool read_into(Runner& r, const std::string& path, MotionInput* out, LocalMotion* file = nullptr) {
   auto motion = r.read(path);
-  if (motion) *out = std::move(*motion);
-  return motion.has_value();
+  if (!motion) return false;
+  *out = motion->input;
+  if (file) *file = std::move(*motion);
+  return true;
 }
 
 const char* kTransferUsage =
@@ -178,15 +185,16 @@ int run_transfer(const std::vector<std::string>& args) {
   auto runner = open_runner("transfer", a);
   if (!runner) return 1;
   if (!runner->local()) {
-    auto answer = runner->call("/transfer", transfer_body(spec, runner->joint_map));
-    return answer ? write_result("transfer", a.get("-o"), *answer) : fail("transfer", runner->error);
+    auto answer = runner->call("/transfer", transfer_body(spec, runner->options));
+    return answer ? write_result(*runner, a.get("-o"), *answer) : fail("transfer", runner->error);
   }
   TransferRequest request;
   request.factors = {spec.style_weight, spec.contact_weight, spec.trajectory_weight};
   request.speed_scale = spec.speed_scale;
   request.style.name = spec.style_name;
   MotionInput clip;
-  if (!read_into(*runner, spec.content, &request.content)) return fail("transfer", runner->error);
+  LocalMotion content;
+  if (!read_into(*runner, spec.content, &request.content, &content)) return fail("transfer", runner->error);
   if (!spec.style_path.empty()) {
     if (!read_into(*runner, spec.style_path, &clip)) return fail("transfer", runner->error);
     request.style.clip = clip;
@@ -198,19 +206,20 @@ int run_transfer(const std::vector<std::string>& args) {
   }
   auto result = runner->stylizer->transfer(request);
   if (!result.ok()) return fail("transfer", result.message());
-  return write_result("transfer", a.get("-o"), result.value());
+  return write_result(*runner, a.get("-o"), result.value(), content);
 }
 
 namespace {
 const char* kInterpolateUsage =
     "usage: motionstyle interpolate --content A.bvh (--target B.bvh | --style-name NAME) --out-dir DIR\n"
     "         [--factor style|contact|trajectory] [--steps N] [--speed-scale F]\n"
-    "  Writes DIR/step_00.bvh ... for N factor values evenly from 0 to 1 (default: style, 5 steps),\n"
-    "  all decoded as one batch.\n";
+    "  Writes DIR/step_00.bvh (.glb for a glTF content) ... for N factor values evenly from 0 to 1\n"
+    "  (default: style, 5 steps), all decoded as one batch.\n";
 
-std::string step_path(const std::string& dir, int i) {
+// DIR/step_00.bvh, or .glb when the content is a glTF file.
+std::string step_path(const std::string& dir, int i, const std::string& content) {
   char name[32];
-  std::snprintf(name, sizeof name, "step_%02d.bvh", i);
+  std::snprintf(name, sizeof name, "step_%02d%s", i, is_gltf_path(content) ? ".glb" : ".bvh");
   return (std::filesystem::path(dir) / name).string();
 }
 }  // namespace
@@ -241,12 +250,13 @@ int run_interpolate(const std::vector<std::string>& args) {
   const std::string dir = a.get("--out-dir");
   if (!runner->local()) {
     json body = {{"speed_scale", speed}, {"steps", json::array()}};
+    runner->options.add_to(&body);
     for (const StyleFactors& f : sweep) body["steps"].push_back({{"style", f.style}, {"contact", f.contact}, {"trajectory", f.trajectory}});
-    auto content = motion_body(a.get("--content"), runner->joint_map);
+    auto content = runner->body_motion(a.get("--content"));
     if (!content.ok()) return fail("interpolate", content.message());
     body["content"] = content.value();
     if (a.has("--target")) {
-      auto target = motion_body(a.get("--target"), runner->joint_map);
+      auto target = runner->body_motion(a.get("--target"));
       if (!target.ok()) return fail("interpolate", target.message());
       body["target"] = target.value();
     } else {
@@ -257,12 +267,13 @@ int run_interpolate(const std::vector<std::string>& args) {
     const json results = answer->value("results", json::array());
     if (results.size() != sweep.size()) return fail("interpolate", "the server answered " + std::to_string(results.size()) + " steps");
     for (int i = 0; i < steps; ++i) {
-      if (int code = write_result("interpolate", step_path(dir, i), results[i]); code != 0) return code;
+      if (int code = write_result(*runner, step_path(dir, i, a.get("--content")), results[i]); code != 0) return code;
     }
     return 0;
   }
   InterpolateRequest request;
-  if (!read_into(*runner, a.get("--content"), &request.content)) return fail("interpolate", runner->error);
+  LocalMotion content;
+  if (!read_into(*runner, a.get("--content"), &request.content, &content)) return fail("interpolate", runner->error);
   if (a.has("--target")) {
     MotionInput target;
     if (!read_into(*runner, a.get("--target"), &target)) return fail("interpolate", runner->error);
@@ -275,7 +286,9 @@ int run_interpolate(const std::vector<std::string>& args) {
   auto result = runner->stylizer->interpolate(request);
   if (!result.ok()) return fail("interpolate", result.message());
   for (int i = 0; i < steps; ++i) {
-    if (int code = write_result("interpolate", step_path(dir, i), result.value()[i]); code != 0) return code;
+    if (int code = write_result(*runner, step_path(dir, i, a.get("--content")), result.value()[i], content); code != 0) {
+      return code;
+    }
   }
   return 0;
 }
@@ -327,10 +340,11 @@ int run_edit_contacts(const std::vector<std::string>& args) {
   auto runner = open_runner("edit-contacts", a);
   if (!runner) return 1;
   if (!runner->local()) {
-    auto motion = motion_body(a.get("--motion"), runner->joint_map);
+    auto motion = runner->body_motion(a.get("--motion"));
     if (!motion.ok()) return fail("edit-contacts", motion.message());
     json body = {{"motion", motion.value()}, {"lambda", request.lambda}, {"sigma", request.sigma},
                  {"iterations", request.iterations}};
+    runner->options.add_to(&body);
     if (swap_legs) body["swap_legs"] = true;
     for (const Footstep& s : request.footsteps) {
       body["footsteps"].push_back({{"foot", s.foot == 0 ? "left" : "right"}, {"start", s.start}, {"end", s.end}});
@@ -339,15 +353,16 @@ int run_edit_contacts(const std::vector<std::string>& args) {
     if (!answer) return fail("edit-contacts", runner->error);
     report_edit(answer->value("agreement_before", 0.0), answer->value("agreement_after", 0.0),
                 answer->value("contact_precision", 0.0), answer->value("contact_recall", 0.0));
-    return write_result("edit-contacts", a.get("-o"), *answer);
+    return write_result(*runner, a.get("-o"), *answer);
   }
-  if (!read_into(*runner, a.get("--motion"), &request.motion)) return fail("edit-contacts", runner->error);
+  LocalMotion motion;
+  if (!read_into(*runner, a.get("--motion"), &request.motion, &motion)) return fail("edit-contacts", runner->error);
   request.swap_legs = swap_legs;
   auto result = runner->stylizer->edit_contacts(request);
   if (!result.ok()) return fail("edit-contacts", result.message());
   const ContactEditResult& r = result.value();
   report_edit(r.agreement_before, r.agreement_after, r.changes.precision(), r.changes.recall());
-  return write_result("edit-contacts", a.get("-o"), r.motion);
+  return write_result(*runner, a.get("-o"), r.motion, motion);
 }
 
 namespace {
@@ -370,16 +385,18 @@ int run_project(const std::vector<std::string>& args) {
   if (!runner) return 1;
   if (!runner->local()) {
     json body = {{"speed_scale", request.speed_scale}};
+    runner->options.add_to(&body);
     for (const auto& [key, flag] : {std::pair{"motion", "--motion"}, std::pair{"hip_from", "--hip-from"}}) {
       if (!a.has(flag)) continue;
-      auto motion = motion_body(a.get(flag), runner->joint_map);
+      auto motion = runner->body_motion(a.get(flag));
       if (!motion.ok()) return fail("project", motion.message());
       body[key] = motion.value();
     }
     auto answer = runner->call("/project", body);
-    return answer ? write_result("project", a.get("-o"), *answer) : fail("project", runner->error);
+    return answer ? write_result(*runner, a.get("-o"), *answer) : fail("project", runner->error);
   }
-  if (!read_into(*runner, a.get("--motion"), &request.motion)) return fail("project", runner->error);
+  LocalMotion motion;
+  if (!read_into(*runner, a.get("--motion"), &request.motion, &motion)) return fail("project", runner->error);
   if (a.has("--hip-from")) {
     MotionInput hip;
     if (!read_into(*runner, a.get("--hip-from"), &hip)) return fail("project", runner->error);
@@ -387,7 +404,7 @@ int run_project(const std::vector<std::string>& args) {
   }
   auto result = runner->stylizer->project(request);
   if (!result.ok()) return fail("project", result.message());
-  return write_result("project", a.get("-o"), result.value());
+  return write_result(*runner, a.get("-o"), result.value(), motion);
 }
 
 namespace {
@@ -408,10 +425,12 @@ int run_metrics(const std::vector<std::string>& args) {
   json report;
   if (!runner->local()) {
     json body = json::object();
+    runner->options.add_to(&body);
+    body.erase("channels");  // Metrics write no motion.
     if (a.has("--expect-style")) body["style"] = a.get("--expect-style");
     for (const auto& [key, flag] : {std::pair{"motion", "--motion"}, std::pair{"reference", "--reference"}}) {
       if (!a.has(flag)) continue;
-      auto motion = motion_body(a.get(flag), runner->joint_map);
+      auto motion = runner->body_motion(a.get(flag));
       if (!motion.ok()) return fail("metrics", motion.message());
       body[key] = motion.value();
     }

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "client/joint_map.h"
+#include "client/motion_files.h"
+#include "core/motion/rig_presets.h"
 #include "client/svg_plot.h"
 #include "core/motion/bvh.h"
 #include "core/motion/kinematics.h"
@@ -31,11 +33,15 @@ std::string percent(const ContactLabels& contacts, int foot) {
 }
 
 const char* kUsage =
-    "usage: motionstyle inspect CLIP.bvh [--json] [--plot OUT.svg] [--joint-map MAP.json]\n"
-    "  Summarises a clip: frames, rate, joints, hip path, foot contacts.\n"
+    "usage: motionstyle inspect CLIP [--json] [--plot OUT.svg] [--joint-map MAP.json] [--rig NAME]\n"
+    "         [--up-axis auto|y|z]\n"
+    "  Summarises a clip (BVH, or glTF by extension: .glb, .gltf): frames, rate, joints, the rig, up axis\n"
+    "  and units it is read as, hip path, foot contacts.\n"
     "  --json        print the summary as JSON (frames, fps, joints, contacts per frame, ...)\n"
     "  --plot FILE   write the paper's Fig. 2 for the clip: hip velocity and contact bars\n"
-    "  --joint-map F JSON object mapping model joint names to this rig's names\n";
+    "  --joint-map F JSON object mapping model joint names to this rig's names\n"
+    "  --rig NAME    auto (default), " "bandai-namco, mixamo, cmu, unreal, rigify or blender\n"
+    "  --up-axis A   auto (default: read off the body), y or z\n";
 
 }  // namespace
 
@@ -84,9 +90,10 @@ std::string report_text(const InspectReport& r) {
     out += "\n  (a rig with other names can be mapped with --joint-map)\n";
     return out;
   }
-  std::snprintf(line, sizeof line, "  skeleton: has every model joint; straight-leg hip height %.1f cm\n",
-                *r.hip_height_cm);
+  std::snprintf(line, sizeof line, "  skeleton: has every model joint; straight-leg hip height %.1f %s\n",
+                *r.hip_height_cm, r.units.empty() ? "cm" : r.units.c_str());
   out += line;
+  if (!r.rig.empty()) out += "  read as: " + r.rig + " rig, " + r.up_axis + " up\n";
   std::snprintf(line, sizeof line,
                 "  hips travel %.0f cm at %.0f cm/s on average, facing turns %+.0f degrees\n",
                 *r.path_length_cm, *r.mean_speed_cm_s, *r.turn_degrees);
@@ -108,6 +115,7 @@ std::string report_json(const InspectReport& r) {
   j["channels"] = r.channels;
   j["joints"] = r.joints;
   j["missing_joints"] = r.missing_joints;
+  if (!r.rig.empty()) j["input"] = {{"rig", r.rig}, {"up_axis", r.up_axis}, {"units", r.units}};
   if (r.missing_joints.empty()) {
     j["hip_height_cm"] = *r.hip_height_cm;
     j["path_length_cm"] = *r.path_length_cm;
@@ -130,14 +138,14 @@ std::string report_json(const InspectReport& r) {
 }
 
 int run_inspect(const std::vector<std::string>& args) {
-  std::string file, plot_path, map_path;
+  std::string file, plot_path, map_path, rig = "auto", up = "auto";
   bool json = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--json") {
       json = true;
-    } else if ((a == "--plot" || a == "--joint-map") && i + 1 < args.size()) {
-      (a == "--plot" ? plot_path : map_path) = args[++i];
+    } else if ((a == "--plot" || a == "--joint-map" || a == "--rig" || a == "--up-axis") && i + 1 < args.size()) {
+      (a == "--plot" ? plot_path : a == "--joint-map" ? map_path : a == "--rig" ? rig : up) = args[++i];
     } else if (a == "-h" || a == "--help") {
       std::cout << kUsage;
       return 0;
@@ -152,21 +160,43 @@ int run_inspect(const std::vector<std::string>& args) {
     std::cerr << kUsage;
     return 2;
   }
-  JointNameMap names;
+  ImportOptions options;
+  const auto up_axis = up_axis_from_name(up);
+  if (!up_axis || !is_rig_choice(rig)) {
+    std::cerr << "motionstyle inspect: --up-axis is auto, y or z; --rig is one of " << rig_choices() << "\n";
+    return 2;
+  }
+  options.up_axis = *up_axis;
+  options.rig = rig;
   if (!map_path.empty()) {
     auto map = read_joint_map(map_path);
     if (!map.ok()) {
       std::cerr << "motionstyle inspect: " << map.message() << "\n";
       return 1;
     }
-    names = map.value();
+    options.joint_map = map.value();
   }
-  auto clip = read_bvh_file(file);
+  auto clip = read_clip_file(file);
   if (!clip.ok()) {
     std::cerr << "motionstyle inspect: " << clip.message() << "\n";
     return 1;
   }
-  const InspectReport report = inspect_clip(file, clip.value(), names);
+  // Read as the engine reads it: under its rig's names, turned Y-up. A clip the engine refuses
+  // is summarised as it is, with what it lacks.
+  auto imported = import_clip(clip.value(), options);
+  InspectReport report;
+  if (imported.ok()) {
+    report = inspect_clip(file, imported.value().clip, imported.value().names);
+    report.rig = imported.value().report.rig;
+    report.up_axis = std::string(up_axis_name(imported.value().report.up_axis));
+    report.units = std::string(length_unit_name(imported.value().report.unit));
+  } else {
+    report = inspect_clip(file, clip.value(), options.joint_map.value_or(JointNameMap()));
+    if (report.missing_joints.empty()) {
+      std::cerr << "motionstyle inspect: " << file << ": " << imported.message() << "\n";
+      return 1;
+    }
+  }
   std::cout << (json ? report_json(report) : report_text(report));
   if (!plot_path.empty()) {
     if (!report.missing_joints.empty()) {

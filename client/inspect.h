@@ -18,6 +18,8 @@ struct InspectReport {
   int channels = 0;
   std::vector<std::string> joints;          // In file order.
   std::vector<std::string> missing_joints;  // Model joints the clip lacks (after the name map).
+  // How the clip was read (run_inspect): the rig preset or "joint_map", "y" or "z", "cm" or "m".
+  std::string rig, up_axis, units;
   // Only when no joint is missing:
   std::optional<double> hip_height_cm;
   std::optional<double> path_length_cm;     // Ground path of the hips.

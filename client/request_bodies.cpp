@@ -1,21 +1,14 @@
 #include "client/request_bodies.h"
 
-#include "core/motion/text_file.h"
 
 namespace motionstyle {
 
 using nlohmann::json;
 
-Result<json> motion_body(const std::string& path, const json& joint_map) {
-  auto text = read_text_file(path);
-  if (!text.ok()) return text.status();
-  json motion = {{"bvh", std::move(text).value()}};
-  if (joint_map.is_object()) motion["joint_map"] = joint_map;
-  return motion;
-}
-
-Result<json> transfer_body(const TransferSpec& spec, const json& joint_map) {
+Result<json> transfer_body(const TransferSpec& spec, const MotionFileOptions& options) {
+  const json& joint_map = options.joint_map;
   json body;
+  options.add_to(&body);
   auto content = motion_body(spec.content, joint_map);
   if (!content.ok()) return content.status();
   body["content"] = std::move(content).value();

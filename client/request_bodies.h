@@ -8,15 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "client/motion_files.h"
 #include "core/motion/status.h"
 
 namespace motionstyle {
 
 struct TransferSpec {
-  std::string content;     // BVH path.
-  std::string style_path;  // BVH path, or empty when `style_name` names a bundled style.
+  std::string content;     // BVH or glTF path.
+  std::string style_path;  // Clip path, or empty when `style_name` names a bundled style.
   std::string style_name;
-  std::string trajectory;  // Optional BVH paths; empty when not given.
+  std::string trajectory;  // Optional clip paths; empty when not given.
   std::string hip_from;
   double style_weight = 1.0;  // The factors, each from the content's (0) to the target's (1).
   double contact_weight = 0.0;
@@ -24,9 +25,7 @@ struct TransferSpec {
   double speed_scale = 1.0;
 };
 
-// A BVH file as a Motion object, with the rig's joint map (an object, or null for none).
-Result<nlohmann::json> motion_body(const std::string& path, const nlohmann::json& joint_map);
-
-Result<nlohmann::json> transfer_body(const TransferSpec& spec, const nlohmann::json& joint_map);
+// The body of POST /transfer, with the motion options and joint map on every clip.
+Result<nlohmann::json> transfer_body(const TransferSpec& spec, const MotionFileOptions& options);
 
 }  // namespace motionstyle

@@ -51,6 +51,7 @@ add_library(motionstyle_core
   nn/style_classifier.cpp
   nn/threads.cpp
   nn/transfer_net.cpp
+  train/foot_contact_loss.cpp
   train/model_report.cpp
   train/model_trainers.cpp
   train/posture_loss.cpp

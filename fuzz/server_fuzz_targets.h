@@ -81,7 +81,7 @@ inline void fuzz_query_and_headers(const uint8_t* data, size_t size) {
   if (!server::parse_query(query, params)) return;
   for (auto build : {&server::transfer_body_from_query, &server::project_body_from_query}) {
     try {
-      const nlohmann::json body = build(params, "HIERARCHY\n");
+      const nlohmann::json body = build(params, "HIERARCHY\n", false);
       try {
         build == &server::transfer_body_from_query ? (void)server::parse_transfer(body) : (void)server::parse_project(body);
       } catch (const server::ApiError& e) {

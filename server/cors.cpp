@@ -10,7 +10,7 @@ namespace motionstyle::server {
 namespace {
 
 constexpr const char* kAllowedHeaders = "Content-Type, Authorization, X-API-Key, X-Request-Id, X-Request-Timeout-Ms";
-constexpr const char* kExposedHeaders = "X-Request-Id, X-Motion-Frames, Retry-After";
+constexpr const char* kExposedHeaders = "X-Request-Id, X-Motion-Frames, X-Motion-Rig, X-Motion-Up-Axis, Retry-After";
 constexpr const char* kMaxAgeSeconds = "600";
 
 std::string lower(std::string s) {

@@ -4,7 +4,9 @@
 #include <map>
 #include <sstream>
 
+#include "core/motion/base64.h"
 #include "core/motion/bvh.h"
+#include "core/motion/rig_presets.h"
 #include "core/motion/message_text.h"
 #include "server/json_fields.h"
 
@@ -121,24 +123,64 @@ json write_arrays(const Clip& clip) {
 
 }  // namespace
 
-MotionInput read_motion(const json& value, const std::string& field, MotionForm* form) {
-  require_fields(value, field, {"bvh", "joint_map", "skeleton", "frame_time", "frames"});
-  MotionInput motion;
-  if (value.contains("bvh")) {
-    if (value.contains("skeleton") || value.contains("frames") || value.contains("frame_time")) {
-      throw bad_field(field, "'" + field + "' is either {\"bvh\"} or {\"skeleton\", \"frame_time\", \"frames\"}, not both");
-    }
-    if (!value.at("bvh").is_string()) throw bad_field(join(field, "bvh"), "'" + join(field, "bvh") + "' must be a string of BVH text");
-    auto clip = parse_bvh(value.at("bvh").get_ref<const std::string&>());
-    if (!clip.ok()) throw unusable_motion(join(field, "bvh"), join(field, "bvh") + ": " + clip.message());
-    motion.clip = std::move(clip).value();
-    if (form) *form = MotionForm::kBvh;
-  } else if (value.contains("skeleton")) {
-    motion.clip = read_arrays(value, field);
-    if (form) *form = MotionForm::kArrays;
-  } else {
-    throw bad_field(join(field, "bvh"), "'" + field + "' needs \"bvh\" text or \"skeleton\", \"frame_time\" and \"frames\"");
+MotionOptions read_motion_options(const json& object, const std::string& field, MotionOptions defaults) {
+  const auto text = [&](const char* key) -> std::optional<std::string> {
+    if (!object.contains(key)) return std::nullopt;
+    if (!object.at(key).is_string()) throw bad_field(join(field, key), "'" + join(field, key) + "' must be a string");
+    return object.at(key).get<std::string>();
+  };
+  if (const auto up = text("up_axis")) {
+    const auto axis = up_axis_from_name(*up);
+    if (!axis) throw bad_field(join(field, "up_axis"), "'" + join(field, "up_axis") + "' must be \"auto\", \"y\" or \"z\"");
+    defaults.up_axis = *axis;
   }
+  if (const auto rig = text("rig")) {
+    if (!is_rig_choice(*rig)) throw bad_field(join(field, "rig"), "'" + join(field, "rig") + "' must be one of " + rig_choices());
+    defaults.rig = *rig;
+  }
+  if (const auto channels = text("channels")) {
+    const auto layout = channel_layout_from_name(*channels);
+    if (!layout) throw bad_field(join(field, "channels"), "'" + join(field, "channels") + "' must be \"input\" or \"rotations\"");
+    defaults.layout = *layout;
+  }
+  return defaults;
+}
+
+MotionInput read_motion(const json& value, const std::string& field, const MotionOptions& defaults, MotionReply* reply) {
+  require_fields(value, field, {"bvh", "gltf", "joint_map", "skeleton", "frame_time", "frames", "up_axis", "rig", "channels"});
+  const int forms = value.contains("bvh") + value.contains("gltf") + value.contains("skeleton");
+  if (forms > 1 || (value.contains("skeleton") == false && (value.contains("frames") || value.contains("frame_time")))) {
+    throw bad_field(field, "'" + field + "' is one of {\"bvh\"}, {\"gltf\"} and {\"skeleton\", \"frame_time\", \"frames\"}");
+  }
+  const MotionOptions options = read_motion_options(value, field, defaults);
+  MotionReply answer;
+  answer.layout = options.layout;
+  Clip clip;
+  if (value.contains("bvh")) {
+    if (!value.at("bvh").is_string()) throw bad_field(join(field, "bvh"), "'" + join(field, "bvh") + "' must be a string of BVH text");
+    auto parsed = parse_bvh(value.at("bvh").get_ref<const std::string&>());
+    if (!parsed.ok()) throw unusable_motion(join(field, "bvh"), join(field, "bvh") + ": " + parsed.message());
+    clip = std::move(parsed).value();
+  } else if (value.contains("gltf")) {
+    const std::string at = join(field, "gltf");
+    if (!value.at("gltf").is_string()) throw bad_field(at, "'" + at + "' must be a string: the base64 of a .glb or .gltf file");
+    const auto bytes = base64_decode(value.at("gltf").get_ref<const std::string&>());
+    if (!bytes) throw bad_field(at, "'" + at + "' is not base64");
+    auto parsed = parse_gltf(*bytes);
+    if (!parsed.ok()) throw unusable_motion(at, at + ": " + parsed.message());
+    clip = std::move(parsed.value().clip);
+    answer.gltf = std::move(parsed.value().source);
+    answer.form = MotionForm::kGltf;
+  } else if (value.contains("skeleton")) {
+    clip = read_arrays(value, field);
+    answer.form = MotionForm::kArrays;
+  } else {
+    throw bad_field(join(field, "bvh"), "'" + field + "' needs \"bvh\" text, \"gltf\" (base64), or \"skeleton\", \"frame_time\" and \"frames\"");
+  }
+
+  ImportOptions import;
+  import.up_axis = options.up_axis;
+  import.rig = options.rig;
   if (value.contains("joint_map")) {
     const json& map = value.at("joint_map");
     const std::string map_field = join(field, "joint_map");
@@ -151,13 +193,29 @@ MotionInput read_motion(const json& value, const std::string& field, MotionForm*
       }
       names[model] = user.get<std::string>();
     }
-    motion.names = JointNameMap(names);
+    import.joint_map = JointNameMap(names);
   }
-  return motion;
+  auto imported = import_clip(std::move(clip), import);
+  if (!imported.ok()) throw unusable_motion(field, field + ": " + imported.message());
+  answer.import = imported.value().report;
+  if (reply) *reply = std::move(answer);
+  return {std::move(imported.value().clip), std::move(imported.value().names)};
 }
 
 json write_motion(const Clip& clip, MotionForm form) {
   return form == MotionForm::kArrays ? write_arrays(clip) : json{{"bvh", format_bvh(clip)}};
+}
+
+std::string answer_file(const Clip& answer, const MotionReply& reply) {
+  if (reply.form != MotionForm::kGltf) return format_bvh(export_clip(answer, reply.import, reply.layout));
+  auto file = write_gltf_answer(*reply.gltf, export_clip(answer, reply.import));
+  if (!file.ok()) throw ApiError(ErrorKind::kInternal, file.message());
+  return std::move(file).value();
+}
+
+json write_answer_motion(const Clip& answer, const MotionReply& reply) {
+  if (reply.form == MotionForm::kGltf) return {{"gltf", base64_encode(answer_file(answer, reply))}};
+  return write_motion(export_clip(answer, reply.import, reply.layout), reply.form);
 }
 
 json contacts_json(const ContactLabels& contacts) {
@@ -166,11 +224,15 @@ json contacts_json(const ContactLabels& contacts) {
   return out;
 }
 
-json stylized_json(const StylizedMotion& motion, MotionForm form) {
-  return {{"motion", write_motion(motion.clip, form)},
+json stylized_json(const StylizedMotion& motion, const MotionReply& reply) {
+  return {{"motion", write_answer_motion(motion.clip, reply)},
           {"contacts", contacts_json(motion.contacts)},
           {"frames", motion.clip.frames},
-          {"fps", motion.clip.fps()}};
+          {"fps", motion.clip.fps()},
+          {"input",
+           {{"rig", reply.import.rig},
+            {"up_axis", std::string(up_axis_name(reply.import.up_axis))},
+            {"units", std::string(length_unit_name(reply.import.unit))}}}};
 }
 
 }  // namespace motionstyle::server

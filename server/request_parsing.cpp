@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "core/motion/base64.h"
 #include "core/motion/message_text.h"
 #include "core/stylize/limits.h"
 #include "server/json_fields.h"
@@ -19,14 +20,14 @@ const json& required(const json& body, const char* key) {
 }
 
 // A Motion, or {"name": "..."} for a bundled style clip.
-StyleSource read_style(const json& value, const std::string& field) {
+StyleSource read_style(const json& value, const std::string& field, const MotionOptions& options) {
   if (value.is_object() && value.contains("name")) {
     require_fields(value, field, {"name"});
     const std::string name_field = join(field, "name");
     if (!value.at("name").is_string()) throw bad_field(name_field, "'" + name_field + "' must be a string");
     return {std::nullopt, value.at("name").get<std::string>()};
   }
-  return {read_motion(value, field), ""};
+  return {read_motion(value, field, options), ""};
 }
 
 StyleFactors read_factors(const json& body, const std::string& field, StyleFactors fallback) {
@@ -68,34 +69,50 @@ json query_fields(const QueryParams& params, std::initializer_list<const char*> 
   return out;
 }
 
+// The motion options, allowed on a body and in a raw body's query.
+#define OPTION_KEYS "up_axis", "rig", "channels"
+
+json motion_of_file(const std::string& file, bool gltf) {
+  return gltf ? json{{"gltf", base64_encode(file)}} : json{{"bvh", file}};
+}
+
+void copy_options(const json& query, json* body) {
+  for (const char* key : {OPTION_KEYS}) {
+    if (query.contains(key)) (*body)[key] = query[key];
+  }
+}
+
 }  // namespace
 
 ParsedRequest<TransferRequest> parse_transfer(const json& body) {
-  require_fields(body, "", {"content", "style", "trajectory", "hip_from", "factors", "speed_scale"});
+  require_fields(body, "", {"content", "style", "trajectory", "hip_from", "factors", "speed_scale", OPTION_KEYS});
   ParsedRequest<TransferRequest> out;
-  out.request.content = read_motion(required(body, "content"), "content", &out.form);
-  out.request.style = read_style(required(body, "style"), "style");
-  if (body.contains("trajectory")) out.request.trajectory = read_motion(body.at("trajectory"), "trajectory");
-  if (body.contains("hip_from")) out.request.hip_from = read_motion(body.at("hip_from"), "hip_from");
+  const MotionOptions options = read_motion_options(body, "");
+  out.request.content = read_motion(required(body, "content"), "content", options, &out.reply);
+  out.request.style = read_style(required(body, "style"), "style", options);
+  if (body.contains("trajectory")) out.request.trajectory = read_motion(body.at("trajectory"), "trajectory", options);
+  if (body.contains("hip_from")) out.request.hip_from = read_motion(body.at("hip_from"), "hip_from", options);
   out.request.factors = read_factors(body, "factors", {});
   out.request.speed_scale = read_speed_scale(body);
   return out;
 }
 
 ParsedRequest<ProjectRequest> parse_project(const json& body) {
-  require_fields(body, "", {"motion", "speed_scale", "hip_from"});
+  require_fields(body, "", {"motion", "speed_scale", "hip_from", OPTION_KEYS});
   ParsedRequest<ProjectRequest> out;
-  out.request.motion = read_motion(required(body, "motion"), "motion", &out.form);
-  if (body.contains("hip_from")) out.request.hip_from = read_motion(body.at("hip_from"), "hip_from");
+  const MotionOptions options = read_motion_options(body, "");
+  out.request.motion = read_motion(required(body, "motion"), "motion", options, &out.reply);
+  if (body.contains("hip_from")) out.request.hip_from = read_motion(body.at("hip_from"), "hip_from", options);
   out.request.speed_scale = read_speed_scale(body);
   return out;
 }
 
 ParsedRequest<InterpolateRequest> parse_interpolate(const json& body) {
-  require_fields(body, "", {"content", "target", "steps", "speed_scale"});
+  require_fields(body, "", {"content", "target", "steps", "speed_scale", OPTION_KEYS});
   ParsedRequest<InterpolateRequest> out;
-  out.request.content = read_motion(required(body, "content"), "content", &out.form);
-  out.request.target = read_style(required(body, "target"), "target");
+  const MotionOptions options = read_motion_options(body, "");
+  out.request.content = read_motion(required(body, "content"), "content", options, &out.reply);
+  out.request.target = read_style(required(body, "target"), "target", options);
   const json& steps = required(body, "steps");
   if (!steps.is_array() || steps.empty() || static_cast<int>(steps.size()) > limits::kMaxInterpolationSteps) {
     throw bad_field("steps", "'steps' must be a list of 1 to " + std::to_string(limits::kMaxInterpolationSteps) +
@@ -109,10 +126,10 @@ ParsedRequest<InterpolateRequest> parse_interpolate(const json& body) {
 }
 
 ParsedRequest<ContactEditRequest> parse_edit_contacts(const json& body) {
-  require_fields(body, "", {"motion", "contacts", "footsteps", "swap_legs", "lambda", "sigma", "iterations"});
+  require_fields(body, "", {"motion", "contacts", "footsteps", "swap_legs", "lambda", "sigma", "iterations", OPTION_KEYS});
   ParsedRequest<ContactEditRequest> out;
   ContactEditRequest& request = out.request;
-  request.motion = read_motion(required(body, "motion"), "motion", &out.form);
+  request.motion = read_motion(required(body, "motion"), "motion", read_motion_options(body, ""), &out.reply);
   if (body.contains("contacts") + body.contains("footsteps") + body.contains("swap_legs") != 1) {
     throw bad_field("contacts", "give exactly one of 'contacts', 'footsteps' and 'swap_legs'");
   }
@@ -161,10 +178,11 @@ ParsedRequest<ContactEditRequest> parse_edit_contacts(const json& body) {
 }
 
 MetricsRequest parse_metrics(const json& body, const std::vector<std::string>& labels) {
-  require_fields(body, "", {"motion", "reference", "style"});
+  require_fields(body, "", {"motion", "reference", "style", OPTION_KEYS});
   MetricsRequest out;
-  out.motion = read_motion(required(body, "motion"), "motion");
-  if (body.contains("reference")) out.reference = read_motion(body.at("reference"), "reference");
+  const MotionOptions options = read_motion_options(body, "");
+  out.motion = read_motion(required(body, "motion"), "motion", options);
+  if (body.contains("reference")) out.reference = read_motion(body.at("reference"), "reference", options);
   if (body.contains("style")) {
     if (!body.at("style").is_string()) throw bad_field("style", "'style' must be a style label");
     out.style = body.at("style").get<std::string>();
@@ -175,10 +193,12 @@ MetricsRequest parse_metrics(const json& body, const std::vector<std::string>& l
   return out;
 }
 
-json transfer_body_from_query(const QueryParams& params, const std::string& bvh) {
-  const json q = query_fields(params, {"style_weight", "contact_weight", "trajectory_weight", "speed_scale"}, {"style"});
+json transfer_body_from_query(const QueryParams& params, const std::string& file, bool gltf) {
+  const json q = query_fields(params, {"style_weight", "contact_weight", "trajectory_weight", "speed_scale"},
+                              {"style", OPTION_KEYS});
   if (!q.contains("style")) throw bad_field("style", "query parameter 'style' (a style name, GET /styles) is required");
-  json body = {{"content", {{"bvh", bvh}}}, {"style", {{"name", q["style"]}}}, {"factors", json::object()}};
+  json body = {{"content", motion_of_file(file, gltf)}, {"style", {{"name", q["style"]}}}, {"factors", json::object()}};
+  copy_options(q, &body);
   for (const char* factor : {"style", "contact", "trajectory"}) {
     const std::string key = std::string(factor) + "_weight";
     if (q.contains(key)) body["factors"][factor] = q[key];
@@ -187,9 +207,9 @@ json transfer_body_from_query(const QueryParams& params, const std::string& bvh)
   return body;
 }
 
-json project_body_from_query(const QueryParams& params, const std::string& bvh) {
-  json body = query_fields(params, {"speed_scale"}, {});
-  body["motion"] = {{"bvh", bvh}};
+json project_body_from_query(const QueryParams& params, const std::string& file, bool gltf) {
+  json body = query_fields(params, {"speed_scale"}, {OPTION_KEYS});
+  body["motion"] = motion_of_file(file, gltf);
   return body;
 }
 

@@ -22,7 +22,7 @@ using QueryParams = std::multimap<std::string, std::string>;
 template <typename Request>
 struct ParsedRequest {
   Request request;
-  MotionForm form = MotionForm::kBvh;  // The form the answer's motions take.
+  MotionReply reply;  // How the answer's motions are written: as the request's motion came.
 };
 
 ParsedRequest<TransferRequest> parse_transfer(const nlohmann::json& body);
@@ -38,9 +38,10 @@ struct MetricsRequest {
 // `labels`: the model's style labels, which "style" must be one of (422 otherwise).
 MetricsRequest parse_metrics(const nlohmann::json& body, const std::vector<std::string>& labels);
 
-// POST /transfer and /project with a BVH body: the JSON body the query string and the clip
-// stand for (`curl --data-binary @walk.bvh 'HOST/transfer?style=elderly'`).
-nlohmann::json transfer_body_from_query(const QueryParams& params, const std::string& bvh);
-nlohmann::json project_body_from_query(const QueryParams& params, const std::string& bvh);
+// POST /transfer and /project with a raw body, a BVH file or a glTF file (`glb`: its bytes): the
+// JSON body the query string and the file stand for
+// (`curl --data-binary @walk.bvh 'HOST/transfer?style=elderly&up_axis=z'`).
+nlohmann::json transfer_body_from_query(const QueryParams& params, const std::string& file, bool gltf = false);
+nlohmann::json project_body_from_query(const QueryParams& params, const std::string& file, bool gltf = false);
 
 }  // namespace motionstyle::server

@@ -66,19 +66,29 @@ std::string media_type(const HttpRequest& request) {
   return type;
 }
 
-// A body of BVH text (text/plain or application/octet-stream) with the options in the query
-// string. It skips the JSON string round trip of the clip, the largest cost outside the
-// networks (bench/RESULTS.md).
-bool bvh_body(const HttpRequest& request) {
+// A raw body: the file itself with the options in the query string, BVH text (text/plain or
+// application/octet-stream) or glTF (model/gltf-binary, model/gltf+json). It skips the JSON
+// string round trip of the clip, the largest cost outside the networks (bench/RESULTS.md).
+enum class RawBody { kNone, kBvh, kGltf };
+
+RawBody raw_body(const HttpRequest& request) {
   const std::string type = media_type(request);
-  return type == "text/plain" || type == "application/octet-stream";
+  if (type == "text/plain" || type == "application/octet-stream") return RawBody::kBvh;
+  if (type == "model/gltf-binary" || type == "model/gltf+json") return RawBody::kGltf;
+  return RawBody::kNone;
 }
 
-// The answer to a BVH body: the result's BVH text alone (contacts need the JSON form).
-void send_bvh(HttpResponse& response, const StylizedMotion& motion) {
+// The answer to a raw body: the result's file alone, in the form it came (contacts need the
+// JSON form); what the clip was read as goes in headers.
+void send_file(HttpResponse& response, const StylizedMotion& motion, const MotionReply& reply) {
   response.status = 200;
   response.set_header("X-Motion-Frames", std::to_string(motion.clip.frames));
-  response.set_content(format_bvh(motion.clip), "text/plain; charset=utf-8");
+  response.set_header("X-Motion-Rig", reply.import.rig);
+  response.set_header("X-Motion-Up-Axis", std::string(up_axis_name(reply.import.up_axis)));
+  const char* type = reply.form != MotionForm::kGltf ? "text/plain; charset=utf-8"
+                     : source_is_binary(*reply.gltf) ? "model/gltf-binary"
+                                                     : "model/gltf+json";
+  response.set_content(answer_file(motion.clip, reply), type);
 }
 
 ClientGone client_gone(const HttpRequest& request) {
@@ -117,7 +127,8 @@ HttpServerOptions Service::http_options() const {
 
 void Service::add_routes() {
   const std::vector<std::string> json_body = {kJson};
-  const std::vector<std::string> json_or_bvh = {kJson, "text/plain", "application/octet-stream"};
+  const std::vector<std::string> json_or_file = {kJson, "text/plain", "application/octet-stream", "model/gltf-binary",
+                                                 "model/gltf+json"};
   const auto get = [&](const char* path, const char* endpoint, bool key, RouteHandler run) {
     routes_.push_back({"GET", path, endpoint, key, {}, std::move(run)});
   };
@@ -136,10 +147,10 @@ void Service::add_routes() {
   get("/openapi.yaml", "openapi", false, [](const auto&, auto& res) { res.set_content(openapi_text(), "application/yaml"); });
   get("/styles", "styles", true, [this](const auto&, auto& res) { styles(res); });
   get("/models", "models", true, [this](const auto&, auto& res) { models(res); });
-  post("/transfer", "transfer", json_or_bvh, [this](const auto& req, auto& res) { transfer(req, res); });
+  post("/transfer", "transfer", json_or_file, [this](const auto& req, auto& res) { transfer(req, res); });
   post("/interpolate", "interpolate", json_body, [this](const auto& req, auto& res) { interpolate(req, res); });
   post("/edit-contacts", "edit-contacts", json_body, [this](const auto& req, auto& res) { edit_contacts(req, res); });
-  post("/project", "project", json_or_bvh, [this](const auto& req, auto& res) { project(req, res); });
+  post("/project", "project", json_or_file, [this](const auto& req, auto& res) { project(req, res); });
   post("/metrics", "metrics", json_body, [this](const auto& req, auto& res) { measure(req, res); });
 }
 
@@ -163,7 +174,9 @@ void Service::check_body_type(const Route& route, const HttpRequest& request) co
   for (const std::string& t : route.body_types) accepted += (accepted.empty() ? "" : ", ") + t;
   throw ApiError(ErrorKind::kUnsupportedMedia,
                  "Content-Type '" + quoted_prefix(type) + "' is not accepted here; send " + accepted +
-                     (route.body_types.size() > 1 ? " (text/plain: the BVH file itself, options in the query)" : ""),
+                     (route.body_types.size() > 1
+                          ? " (text/plain: the BVH file itself, model/gltf-binary: the GLB, options in the query)"
+                          : ""),
                  "Content-Type");
 }
 
@@ -294,20 +307,22 @@ T Service::run_task(std::function<Result<T>()> compute, Clock::time_point deadli
 
 void Service::transfer(const HttpRequest& http, HttpResponse& response) {
   const Clock::time_point deadline = deadline_of(http);
-  const bool raw = bvh_body(http);
-  auto parsed = parse_transfer(raw ? transfer_body_from_query(http.params, http.body) : parse_body(http.body));
+  const RawBody raw = raw_body(http);
+  auto parsed = parse_transfer(raw != RawBody::kNone ? transfer_body_from_query(http.params, http.body, raw == RawBody::kGltf)
+                                                : parse_body(http.body));
   const auto outcome = await(batcher_.submit(std::move(parsed.request), deadline, client_gone(http)), deadline);
-  if (raw) return send_bvh(response, outcome.result.value());
-  send_json(response, 200, stylized_json(outcome.result.value(), parsed.form));
+  if (raw != RawBody::kNone) return send_file(response, outcome.result.value(), parsed.reply);
+  send_json(response, 200, stylized_json(outcome.result.value(), parsed.reply));
 }
 
 void Service::project(const HttpRequest& http, HttpResponse& response) {
   const Clock::time_point deadline = deadline_of(http);
-  const bool raw = bvh_body(http);
-  auto parsed = parse_project(raw ? project_body_from_query(http.params, http.body) : parse_body(http.body));
+  const RawBody raw = raw_body(http);
+  auto parsed = parse_project(raw != RawBody::kNone ? project_body_from_query(http.params, http.body, raw == RawBody::kGltf)
+                                                : parse_body(http.body));
   const auto outcome = await(batcher_.submit(std::move(parsed.request), deadline, client_gone(http)), deadline);
-  if (raw) return send_bvh(response, outcome.result.value());
-  send_json(response, 200, stylized_json(outcome.result.value(), parsed.form));
+  if (raw != RawBody::kNone) return send_file(response, outcome.result.value(), parsed.reply);
+  send_json(response, 200, stylized_json(outcome.result.value(), parsed.reply));
 }
 
 void Service::interpolate(const HttpRequest& http, HttpResponse& response) {
@@ -319,7 +334,7 @@ void Service::interpolate(const HttpRequest& http, HttpResponse& response) {
       http);
   json out = json::array();
   for (size_t i = 0; i < results.size(); ++i) {
-    json r = stylized_json(results[i], parsed.form);
+    json r = stylized_json(results[i], parsed.reply);
     const StyleFactors& f = steps[i];
     r["factors"] = {{"style", f.style}, {"contact", f.contact}, {"trajectory", f.trajectory}};
     out.push_back(std::move(r));
@@ -333,7 +348,7 @@ void Service::edit_contacts(const HttpRequest& http, HttpResponse& response) {
   const ContactEditResult r = run_task<ContactEditResult>(
       [stylizer = stylizer_, request = std::move(parsed.request)] { return stylizer->edit_contacts(request); }, deadline,
       http);
-  json out = stylized_json(r.motion, parsed.form);
+  json out = stylized_json(r.motion, parsed.reply);
   out["requested_contacts"] = contacts_json(r.requested);
   out["agreement_before"] = r.agreement_before;
   out["agreement_after"] = r.agreement_after;

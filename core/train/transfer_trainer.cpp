@@ -7,6 +7,7 @@
 #include "core/nn/hip_path.h"
 #include "core/nn/model_options.h"
 #include "core/train/network_trainer.h"
+#include "core/train/foot_contact_loss.h"
 #include "core/train/posture_loss.h"
 
 namespace motionstyle {
@@ -34,6 +35,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     auto j = nlohmann::json::parse(nn::to_json(net_->options()));
     j["style_weight"] = weights_.style;
     j["posture_weight"] = weights_.posture;
+    j["foot_weight"] = weights_.foot;
     return j.dump();
   }
 
@@ -81,6 +83,9 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
           posture_loss(measure.statistics(posed), measure.statistics(target.features).detach(), found);
       if (weights_.posture > 0) total = total + weights_.posture * posture;
       losses.emplace_back("posture", posture.item<double>());
+      const torch::Tensor foot = planted_foot_loss(foot_speed(data).speeds(posed), contact_probability(out.hip));
+      if (weights_.foot > 0) total = total + weights_.foot * foot;
+      losses.emplace_back("foot", foot.item<double>());
     }
     if (weights_.style > 0) {
       // L_style (Eq. 4): Gram matrices of the manifold encoder's latent of the output and of s.
@@ -148,6 +153,11 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     return requests;
   }
 
+  const FootSpeed& foot_speed(const TrainingSet& data) {
+    if (!foot_speed_) foot_speed_.emplace(data.feature_stats());
+    return *foot_speed_;
+  }
+
   const PostureMeasure& posture_measure(const TrainingSet& data) {
     if (!posture_measure_) posture_measure_.emplace(data.feature_stats());
     return *posture_measure_;
@@ -173,7 +183,8 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
 
   std::shared_ptr<const nn::ModelBundle> frozen_;
   TransferLossWeights weights_;
-  std::optional<PostureMeasure> posture_measure_;  // Built on first use, from the data's statistics.
+  std::optional<PostureMeasure> posture_measure_;
+  std::optional<FootSpeed> foot_speed_;  // Built on first use, from the data's statistics.
   torch::Tensor hip_scale_;
   int64_t step_ = 0;
 };

@@ -18,6 +18,9 @@ struct TransferLossWeights {
   // style s2) against a real window of c performed in s2 (the data is a grid of contents x
   // styles), compared by posture statistics (core/train/posture_loss.h).
   double posture = 0.0;
+  // > 0 adds the planted-foot loss (core/train/foot_contact_loss.h) on the same decoded output:
+  // feet still wherever f_delta(H) says they touch.
+  double foot = 0.0;
 };
 
 // `frozen` supplies the manifold decoder, f_delta and (for evaluation) the style classifier.
