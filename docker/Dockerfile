@@ -13,7 +13,7 @@ COPY data/samples/ data/samples/
 COPY core/ core/
 COPY server/ server/
 COPY client/ client/
-RUN MOTIONSTYLE_CMAKE_ARGS="-DMOTIONSTYLE_BUILD_TESTS=OFF -DMOTIONSTYLE_BUILD_BENCH=OFF" MOTIONSTYLE_WEB_TESTS=0 \
+RUN MOTIONSTYLE_CMAKE_ARGS="-DMOTIONSTYLE_BUILD_TESTS=OFF -DMOTIONSTYLE_BUILD_BENCH=OFF" MOTIONSTYLE_WEB_TESTS=0 MOTIONSTYLE_BLENDER_TESTS=0 \
     scripts/setup.sh \
  && strip build/server/motionstyle-server build/client/motionstyle
 
@@ -22,7 +22,7 @@ FROM debian:bookworm-slim
 # reference BLAS (DESIGN.md section 3). curl is for the HEALTHCHECK only.
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-      libtorch1.13 libopenblas0-pthread libcpp-httplib0.11 libspdlog1.10 libfmt9 curl ca-certificates \
+      libtorch1.13 libopenblas0-pthread libcpp-httplib0.11 libspdlog1.10 libfmt9 libtinygltf2d curl ca-certificates \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --create-home --home-dir /srv/motionstyle motionstyle
 COPY --from=build /src/build/server/motionstyle-server /src/build/client/motionstyle /usr/local/bin/

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 packages=(
   cmake g++ make pkg-config xz-utils
   libtorch-dev libopenblas0-pthread
-  libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev
+  libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev libtinygltf-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
 )
 # Node.js and npm for the page (web/): Debian's, unless the machine has them already (some come
@@ -19,6 +19,9 @@ command -v npm >/dev/null || packages+=(npm)
 # The browser of the page's tests; MOTIONSTYLE_WEB_TESTS=0 (the container build) leaves it out.
 web_tests=${MOTIONSTYLE_WEB_TESTS:-1}
 [ "$web_tests" = 0 ] || packages+=(chromium)
+# Blender for the round-trip tests (and its glTF add-on's numpy); MOTIONSTYLE_BLENDER_TESTS=0
+# leaves them out.
+[ "${MOTIONSTYLE_BLENDER_TESTS:-1}" = 0 ] || packages+=(blender python3-numpy)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -72,6 +72,7 @@ add_executable(motionstyle_server_tests
   server/hardening_test.cpp
   server/http_parser_test.cpp
   server/request_parsing_test.cpp
+  server/round_trip_test.cpp
   server/server_test.cpp
 )
 target_link_libraries(motionstyle_server_tests PRIVATE motionstyle_server PkgConfig::HTTPLIB GTest::gtest GTest::gtest_main)
@@ -107,9 +108,22 @@ gtest_discover_tests(motionstyle_client_tests DISCOVERY_TIMEOUT 60)
 
 # The page in a real browser (Debian's Chromium, playwright-core) and the contract under the
 # linter that API tools run; both come from web/ (scripts/setup.sh installs them).
-add_test(NAME WebPage.InChromium COMMAND node --test ${PROJECT_SOURCE_DIR}/web/test/)
+add_test(NAME WebPage.InChromium COMMAND node --test ${PROJECT_SOURCE_DIR}/web/test/page.test.mjs)
 set_tests_properties(WebPage.InChromium PROPERTIES TIMEOUT 300
                      ENVIRONMENT "MOTIONSTYLE_SERVER_BINARY=$<TARGET_FILE:motionstyle-server>")
+# three.js's BVHLoader and GLTFLoader (web/node_modules) read the server's answers.
+add_test(NAME ThreeJs.LoadsAnswers COMMAND node --test ${PROJECT_SOURCE_DIR}/web/test/loaders.test.mjs)
+set_tests_properties(ThreeJs.LoadsAnswers PROPERTIES TIMEOUT 300 ENVIRONMENT "MOTIONSTYLE_BUILD_DIR=${CMAKE_BINARY_DIR}")
+# Round trips through Debian's Blender (scripts/setup.sh installs it unless
+# MOTIONSTYLE_BLENDER_TESTS=0): its exports restyled and imported back.
+find_program(BLENDER_EXECUTABLE blender)
+if(BLENDER_EXECUTABLE)
+  add_test(NAME Blender.RoundTrips
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/round_trip.sh ${BLENDER_EXECUTABLE} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Blender.RoundTrips PROPERTIES TIMEOUT 300)
+else()
+  message(STATUS "blender not found: the Blender round-trip test is left out")
+endif()
 add_test(NAME OpenApi.PassesRedoclyLint
          COMMAND ${PROJECT_SOURCE_DIR}/web/node_modules/.bin/redocly lint --format=stylish ${PROJECT_SOURCE_DIR}/openapi.yaml
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
