@@ -7,11 +7,16 @@ info:
     url: https://creativecommons.org/licenses/by-nc/4.0/
   description: |
     Motion style transfer with separate control of style, foot-contact timing and trajectory
-    (Tang et al., SIGGRAPH Asia 2024). Motions travel as BVH text inside JSON, or as the same data in JSON arrays; an answer uses the form of its request (proto/motion.schema.json).
+    (Tang et al., SIGGRAPH Asia 2024). Motions travel as BVH text inside JSON, as the same data in JSON arrays,
+    or as a glTF 2.0 file in base64 (the first skin's animation); an answer uses the form, up axis and
+    rig of its request's motion (proto/motion.schema.json). Motion options (`up_axis`, `rig`,
+    `channels`) go in a motion object, in the request body for all its motions, or in the query
+    string of a raw body; docs/round-trips.md shows the settings for Blender, three.js and glTF tools.
     Every error body is proto/error.response.schema.json. Every response carries X-Request-Id
     (the request's, when it sent one). Send bodies as application/json; /transfer and /project
-    also take the clip alone as a text/plain (or application/octet-stream) BVH body, with their
-    options in the query string, and answer its BVH text.
+    also take the clip alone as a raw body, with their options in the query string: BVH text as
+    text/plain (or application/octet-stream), answered as BVH text; a GLB as model/gltf-binary or a
+    .gltf as model/gltf+json, answered as the same kind of file.
     When the server has API keys, every route except /healthz, /readyz and GET /metrics needs
     `X-API-Key: KEY` or `Authorization: Bearer KEY`.
     `X-Request-Timeout-Ms` lowers the request's deadline (default 60 s): past it, 504.
@@ -98,21 +103,42 @@ components:
       headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
       content: *error_body
     Stylized:
-      description: The motion on the input's skeleton and frame rate, with its detected contacts; for a BVH body, the BVH text alone (X-Motion-Frames gives its frame count).
+      description: The motion on the input's skeleton, axes and frame rate, with its detected contacts; for a raw body, the file alone (BVH text, or the glTF file with its animation replaced).
       headers:
         X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}
-        X-Motion-Frames: {description: 'With a BVH body: the frame count of the answer.', schema: {type: integer}}
+        X-Motion-Frames: {description: 'With a raw body: the frame count of the answer.', schema: {type: integer}}
+        X-Motion-Rig: {description: 'With a raw body: the rig preset the clip was read as, or joint_map.', schema: {type: string}}
+        X-Motion-Up-Axis: {description: 'With a raw body: the up axis the clip was read as.', schema: {enum: [y, z]}}
       content:
         application/json:
           schema: {$ref: 'proto/stylized.response.schema.json'}
         text/plain:
           schema: {type: string}
+        model/gltf-binary:
+          schema: {type: string, format: binary}
+        model/gltf+json:
+          schema: {type: string}
   parameters:
     speed_scale:
       name: speed_scale
       in: query
-      description: With a BVH body only. Hip-velocity scale, 0.05 to 4 (default 1).
+      description: With a raw body only. Hip-velocity scale, 0.05 to 4 (default 1).
       schema: {type: number, minimum: 0.05, maximum: 4}
+    up_axis:
+      name: up_axis
+      in: query
+      description: With a raw body only. Which axis is up in the clip; auto reads it off the body.
+      schema: {enum: [auto, y, z], default: auto}
+    rig:
+      name: rig
+      in: query
+      description: With a raw body only. The clip's joint naming scheme; auto tries each.
+      schema: {enum: [auto, bandai-namco, mixamo, cmu, unreal, rigify, blender], default: auto}
+    channels:
+      name: channels
+      in: query
+      description: With a raw BVH body only. The answer's channel layout; rotations for three.js BVHLoader.
+      schema: {enum: [input, rotations], default: input}
     X-Request-Id:
       name: X-Request-Id
       in: header
@@ -129,11 +155,14 @@ paths:
       operationId: transfer
       summary: Restyle a content clip; each factor interpolates content -> target.
       parameters:
-        - {name: style, in: query, description: With a BVH body only (then required). A style name (GET /styles)., schema: {type: string}}
-        - {name: style_weight, in: query, description: With a BVH body only. 0 to 1 (default 1)., schema: {type: number, minimum: 0, maximum: 1}}
-        - {name: contact_weight, in: query, description: With a BVH body only. 0 to 1 (default 0)., schema: {type: number, minimum: 0, maximum: 1}}
-        - {name: trajectory_weight, in: query, description: With a BVH body only. 0 to 1 (default 0)., schema: {type: number, minimum: 0, maximum: 1}}
+        - {name: style, in: query, description: With a raw body only (then required). A style name (GET /styles)., schema: {type: string}}
+        - {name: style_weight, in: query, description: With a raw body only. 0 to 1 (default 1)., schema: {type: number, minimum: 0, maximum: 1}}
+        - {name: contact_weight, in: query, description: With a raw body only. 0 to 1 (default 0)., schema: {type: number, minimum: 0, maximum: 1}}
+        - {name: trajectory_weight, in: query, description: With a raw body only. 0 to 1 (default 0)., schema: {type: number, minimum: 0, maximum: 1}}
         - {$ref: '#/components/parameters/speed_scale'}
+        - {$ref: '#/components/parameters/up_axis'}
+        - {$ref: '#/components/parameters/rig'}
+        - {$ref: '#/components/parameters/channels'}
         - {$ref: '#/components/parameters/X-Request-Id'}
         - {$ref: '#/components/parameters/X-Request-Timeout-Ms'}
       requestBody:
@@ -151,6 +180,10 @@ paths:
               422-unknown-style: {externalValue: 'proto/examples/transfer.422.unknown-style.json'}
           text/plain:
             schema: {type: string, description: The content clip as BVH text.}
+          model/gltf-binary:
+            schema: {type: string, format: binary, description: The content clip as a GLB file.}
+          model/gltf+json:
+            schema: {type: string, description: The content clip as a .gltf file with embedded buffers.}
       responses:
         '200': {$ref: '#/components/responses/Stylized'}
         '400': {$ref: '#/components/responses/BadRequest'}
@@ -245,6 +278,9 @@ paths:
       summary: Encode and decode through the manifold (clean-up), optionally with scaled or replaced hip velocity.
       parameters:
         - {$ref: '#/components/parameters/speed_scale'}
+        - {$ref: '#/components/parameters/up_axis'}
+        - {$ref: '#/components/parameters/rig'}
+        - {$ref: '#/components/parameters/channels'}
         - {$ref: '#/components/parameters/X-Request-Id'}
         - {$ref: '#/components/parameters/X-Request-Timeout-Ms'}
       requestBody:
@@ -258,6 +294,10 @@ paths:
               422-json-arrays-short-row: {externalValue: 'proto/examples/project.422.json-arrays-short-row.json'}
           text/plain:
             schema: {type: string, description: The motion as BVH text.}
+          model/gltf-binary:
+            schema: {type: string, format: binary, description: The motion as a GLB file.}
+          model/gltf+json:
+            schema: {type: string, description: The motion as a .gltf file with embedded buffers.}
       responses:
         '200': {$ref: '#/components/responses/Stylized'}
         '400': {$ref: '#/components/responses/BadRequest'}
