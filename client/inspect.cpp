@@ -90,10 +90,10 @@ std::string report_text(const InspectReport& r) {
     out += "\n  (a rig with other names can be mapped with --joint-map)\n";
     return out;
   }
-  std::snprintf(line, sizeof line, "  skeleton: has every model joint; straight-leg hip height %.1f %s\n",
-                *r.hip_height_cm, r.units.empty() ? "cm" : r.units.c_str());
+  std::snprintf(line, sizeof line, "  skeleton: has every model joint; straight-leg hip height %.1f cm\n",
+                *r.hip_height_cm);
   out += line;
-  if (!r.rig.empty()) out += "  read as: " + r.rig + " rig, " + r.up_axis + " up\n";
+  if (!r.rig.empty()) out += "  read as: " + r.rig + " rig, " + r.up_axis + " up, lengths in " + r.units + "\n";
   std::snprintf(line, sizeof line,
                 "  hips travel %.0f cm at %.0f cm/s on average, facing turns %+.0f degrees\n",
                 *r.path_length_cm, *r.mean_speed_cm_s, *r.turn_degrees);

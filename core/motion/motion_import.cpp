@@ -3,6 +3,11 @@
 #include "core/motion/rig_presets.h"
 
 namespace motionstyle {
+namespace {
+
+constexpr double kCentimetresPerMetre = 100.0;
+
+}  // namespace
 
 Result<ImportedClip> import_clip(Clip clip, const ImportOptions& options) {
   ImportedClip out;
@@ -23,14 +28,17 @@ Result<ImportedClip> import_clip(Clip clip, const ImportOptions& options) {
   }
   out.report.up_axis = up;
   out.clip = up == UpAxis::kY ? std::move(clip) : change_up_axis(clip, up, UpAxis::kY);
+  // Centimetres inside, so that every threshold in cm (contacts, foot skating) means what it says.
   if (auto height = hip_height(*out.clip.skeleton, out.names); height.ok()) {
     out.report.unit = guess_length_unit(height.value());
+    if (out.report.unit == LengthUnit::kMetres) out.clip = scale_lengths(out.clip, kCentimetresPerMetre);
   }
   return out;
 }
 
 Clip export_clip(const Clip& answer, const ImportReport& report, ChannelLayout layout) {
-  Clip out = report.up_axis == UpAxis::kY ? answer : change_up_axis(answer, UpAxis::kY, report.up_axis);
+  Clip out = report.unit == LengthUnit::kMetres ? scale_lengths(answer, 1.0 / kCentimetresPerMetre) : answer;
+  if (report.up_axis != UpAxis::kY) out = change_up_axis(out, UpAxis::kY, report.up_axis);
   return layout == ChannelLayout::kRotations ? with_rotation_channels(out) : out;
 }
 

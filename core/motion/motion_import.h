@@ -1,6 +1,6 @@
-// A user's clip brought to the model's conventions (Y up, the model's joint names) and the
-// engine's answer taken back to the user's (their axes, their channel layout), so that the answer
-// drops into the tool the clip came from.
+// A user's clip brought to the model's conventions (Y up, centimetres, the model's joint names)
+// and the engine's answer taken back to the user's (their axes, units and channel layout), so
+// that the answer drops into the tool the clip came from.
 #pragma once
 
 #include <optional>
@@ -25,7 +25,7 @@ struct ImportReport {
 };
 
 struct ImportedClip {
-  Clip clip;  // Y up.
+  Clip clip;  // Y up, in centimetres.
   JointNameMap names;
   ImportReport report;
 };

@@ -64,6 +64,25 @@ LengthUnit guess_length_unit(double hip_height) {
   return hip_height < 3.0 ? LengthUnit::kMetres : LengthUnit::kCentimetres;
 }
 
+Clip scale_lengths(const Clip& clip, double factor) {
+  RawSkeleton raw = clip.skeleton->ToRaw();
+  for (RawJoint& joint : raw.joints) {
+    joint.offset = joint.offset * factor;
+    if (joint.end_site) joint.end_site = *joint.end_site * factor;
+  }
+  Clip out = clip;
+  out.skeleton = std::make_shared<const Skeleton>(Skeleton::Build(raw).value());
+  for (int f = 0; f < out.frames; ++f) {
+    double* row = out.frame(f);
+    for (const Skeleton::Joint& joint : out.skeleton->joints()) {
+      for (size_t c = 0; c < joint.channels.size(); ++c) {
+        if (joint.channels[c] < Channel::kXrotation) row[joint.first_channel + c] *= factor;
+      }
+    }
+  }
+  return out;
+}
+
 Result<UpAxis> detect_up_axis(const Clip& clip, const JointNameMap& names) {
   Status status = Status::Ok();
   const Vec3 up = ankles_to_hips(clip, names, &status);

@@ -20,6 +20,9 @@ std::optional<UpAxis> up_axis_from_name(std::string_view name);
 enum class LengthUnit { kCentimetres, kMetres };
 std::string_view length_unit_name(LengthUnit unit);       // "cm", "m"
 LengthUnit guess_length_unit(double hip_height);
+// Every length times `factor`: OFFSETs, End Sites and position channels (metres to centimetres
+// is 100).
+Clip scale_lengths(const Clip& clip, double factor);
 
 // The up axis the body says: the mean direction from the ankles to the hips over the clip,
 // +Y or +Z. Fails, saying which way the body points, when that is another axis or down (a clip

@@ -13,6 +13,8 @@
 #   walk.glb             glTF 2.0 binary: the armature, its animation, and a small mesh skinned
 #                        to it (one box per bone) so that the file has a skin
 #   walk_embedded.gltf   the same as a .gltf with its buffer as a data URI
+#   walk_metres.glb      imported with global_scale=0.01 (centimetres to metres, as a TD sets it
+#                        for a scene in metres), exported as GLB
 #   walk_skinless.glb    the mesh alone, no armature: what must be refused
 import builtins
 import os
@@ -40,8 +42,8 @@ def reset():
     bpy.ops.wm.read_factory_settings(use_empty=True)
 
 
-def import_clip(**axes):
-    bpy.ops.import_anim.bvh(filepath=source, update_scene_fps=False, update_scene_duration=True, **axes)
+def import_clip(**options):
+    bpy.ops.import_anim.bvh(filepath=source, update_scene_fps=False, update_scene_duration=True, **options)
     return bpy.context.selected_objects[0]
 
 
@@ -49,14 +51,13 @@ def export_bvh(name):
     bpy.ops.export_anim.bvh(filepath=os.path.join(out_dir, name))
 
 
-def add_skinned_boxes(armature):
+def add_skinned_boxes(armature, size=2.0):
     """One small box per bone at its head, weighted fully to that bone, as one mesh."""
     mesh = bpy.data.meshes.new("Body")
     vertices, faces = [], []
     box = [(-1, -1, -1), (1, -1, -1), (1, 1, -1), (-1, 1, -1), (-1, -1, 1), (1, -1, 1), (1, 1, 1), (-1, 1, 1)]
     box_faces = [(0, 1, 2, 3), (4, 7, 6, 5), (0, 4, 5, 1), (1, 5, 6, 2), (2, 6, 7, 3), (3, 7, 4, 0)]
     owners = []
-    size = 2.0
     for bone in armature.data.bones:
         head = armature.matrix_world @ bone.head_local
         base = len(vertices)
@@ -95,6 +96,11 @@ armature = import_clip()
 add_skinned_boxes(armature)
 export_gltf("walk.glb", "GLB")
 export_gltf("walk_embedded.gltf", "GLTF_EMBEDDED")
+
+reset()
+armature = import_clip(global_scale=0.01)
+add_skinned_boxes(armature, size=0.02)
+export_gltf("walk_metres.glb", "GLB")
 
 reset()
 armature = import_clip()

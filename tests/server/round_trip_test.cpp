@@ -93,6 +93,19 @@ TEST(RoundTrip, GlbInAJsonBodyIsAnsweredAsAGlbOfTheSameFile) {
   EXPECT_EQ(out["frames"], input.clip.frames);
 }
 
+TEST(RoundTrip, AGlbInMetresComesBackInMetres) {
+  auto response = post("/transfer?style=youthful", blender_file("walk_metres.glb"), "model/gltf-binary");
+  ASSERT_TRUE(response);
+  ASSERT_EQ(response->status, 200) << response->body.substr(0, 300);
+  const Clip input = parse_gltf(blender_file("walk_metres.glb")).value().clip;
+  const Clip answer = parse_gltf(response->body).value().clip;
+  const double travel = hip_travel(input, UpAxis::kY);
+  EXPECT_NEAR(travel, 10.1, 0.2);  // metres
+  EXPECT_NEAR(hip_travel(answer, UpAxis::kY), travel, 0.1 * travel);
+  const json out = post_json({{"content", {{"gltf", base64_encode(blender_file("walk_metres.glb"))}}}, {"style", {{"name", "youthful"}}}}, 200);
+  EXPECT_EQ(out["input"]["units"], "m");
+}
+
 TEST(RoundTrip, RawGlbBodyIsAnsweredWithAGlb) {
   auto response = post("/transfer?style=feminine&rig=bandai-namco", blender_file("walk.glb"), "model/gltf-binary");
   ASSERT_TRUE(response);

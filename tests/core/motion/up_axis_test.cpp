@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/motion/kinematics.h"
+#include "core/motion/motion_import.h"
 #include "test_support.h"
 
 namespace motionstyle {
@@ -57,6 +58,24 @@ TEST(UpAxis, RefusesAnUpsideDownBody) {
   const auto up = detect_up_axis(upside_down);
   ASSERT_FALSE(up.ok());
   EXPECT_NE(up.message().find("stands along -Y"), std::string::npos) << up.message();
+}
+
+TEST(UpAxis, AClipInMetresIsReadInCentimetresAndAnsweredInMetres) {
+  const Clip original = testing::load_sample("dataset-2_walk_normal_001");
+  const Clip metres = scale_lengths(original, 0.01);
+  auto imported = import_clip(metres);
+  ASSERT_TRUE(imported.ok()) << imported.message();
+  EXPECT_EQ(imported.value().report.unit, LengthUnit::kMetres);
+  EXPECT_LT(largest_position_difference(imported.value().clip, original, original.frames), 1e-9);
+  const Clip back = export_clip(imported.value().clip, imported.value().report);
+  EXPECT_LT(largest_position_difference(back, metres, metres.frames), 1e-11);
+  // Both at once: Blender's Z-up export, in metres.
+  const Clip z_metres = scale_lengths(blender_export("walk_z_up.bvh"), 0.01);
+  const ImportedClip both = import_clip(z_metres).value();
+  EXPECT_EQ(both.report.up_axis, UpAxis::kZ);
+  EXPECT_EQ(both.report.unit, LengthUnit::kMetres);
+  EXPECT_LT(largest_position_difference(both.clip, original, original.frames), 0.01);
+  EXPECT_LT(largest_position_difference(export_clip(both.clip, both.report), z_metres, z_metres.frames), 1e-9);
 }
 
 TEST(UpAxis, NamesAndUnits) {
