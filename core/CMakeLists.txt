@@ -76,6 +76,7 @@ add_library(motionstyle_stylize
   stylize/adain_baseline.cpp
   stylize/contact_editing.cpp
   stylize/evaluation.cpp
+  stylize/foot_lock.cpp
   stylize/prepared_motion.cpp
   stylize/quality_report.cpp
   stylize/reconstruct.cpp

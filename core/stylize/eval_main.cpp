@@ -12,11 +12,12 @@ namespace {
 
 const char* kUsage =
     "usage: motionstyle-eval --data PATH [--models DIR] [--seconds S] [--limit N] [--seed N]\n"
-    "                        [--threads N] [--out FILE]\n"
+    "                        [--threads N] [--out FILE] [--no-foot-lock]\n"
     "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
     "  validation clip of at least S seconds (default 3) is cut to S seconds and restyled by\n"
     "  another validation clip of another style; FMD is against the training clips of the\n"
-    "  target style. Prints the table; --out also writes it to FILE.\n";
+    "  target style. Prints the table; --out also writes it to FILE. --no-foot-lock: the\n"
+    "  manifold's decoded feet as they are (StylizerOptions::lock_feet off).\n";
 
 }  // namespace
 
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   using namespace motionstyle;
   std::string data, models = "models/default", out;
   EvaluationOptions options;
+  StylizerOptions engine;
   int threads = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
     else if (a == "--seed" && has_value) options.seed = static_cast<unsigned>(std::stoul(argv[++i]));
     else if (a == "--threads" && has_value) threads = std::stoi(argv[++i]);
     else if (a == "--out" && has_value) out = argv[++i];
+    else if (a == "--no-foot-lock") engine.lock_feet = false;
     else {
       std::cerr << "motionstyle-eval: unexpected argument '" << a << "'\n" << kUsage;
       return 2;
@@ -50,7 +53,7 @@ int main(int argc, char** argv) {
     std::cerr << "motionstyle-eval: " << index.message() << "\n";
     return 1;
   }
-  auto stylizer = Stylizer::Load(models);
+  auto stylizer = Stylizer::Load(models, engine);
   if (!stylizer.ok()) {
     std::cerr << "motionstyle-eval: " << stylizer.message() << "\n";
     return 1;

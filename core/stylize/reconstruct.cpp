@@ -6,6 +6,7 @@
 #include "core/motion/features.h"
 #include "core/motion/resample.h"
 #include "core/motion/rotation.h"
+#include "core/stylize/foot_lock.h"
 
 namespace motionstyle {
 namespace {
@@ -91,7 +92,7 @@ Quat rotation_from_features(const float* joint_features) {
 }  // namespace
 
 Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, const JointNameMap& names,
-                      double position_scale) {
+                      double position_scale, const ContactLabels* planted) {
   const Skeleton& skeleton = *input.clip.skeleton;
   const std::vector<int> slots = feature_slots(skeleton, names);
   const int hips = input.body.hips;
@@ -100,10 +101,23 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
   const RootTrajectory root =
       integrate_hip_velocity(motion.hip, input.root.positions[0], input.root.yaw[0]);
   const double to_input_units = 1.0 / position_scale;
-  const std::vector<Vec3> tracked = tracked_positions(motion, root, frames);
+  std::vector<Vec3> tracked = tracked_positions(motion, root, frames);
+  if (planted) lock_planted_feet(&tracked, frames, *planted);
   const int tracked_joints = static_cast<int>(feature_joint_names().size());
   std::vector<int> aim_child;
   const std::vector<int> aim = leg_aim_children(skeleton, names, &aim_child);
+  // For each thigh (hip joint) of the skeleton: the ankle's feature slot and joint, or -1.
+  std::vector<int> thigh_ankle(skeleton.joint_count(), -1), thigh_ankle_joint(skeleton.joint_count(), -1);
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const int knee = aim_child[j];
+    if (aim[j] < 0 || knee < 0 || aim[knee] < 0 || aim_child[knee] < 0) continue;
+    if (feature_joint_names()[aim[j]].rfind("LowerLeg", 0) != 0) continue;
+    thigh_ankle[j] = aim[knee];
+    thigh_ankle_joint[j] = aim_child[knee];
+  }
+  const auto tracked_at = [&](int f, int slot) {
+    return tracked[static_cast<size_t>(f) * tracked_joints + slot] * to_input_units;
+  };
 
   // The input's own local transforms are the template: unknown joints and offsets stay as they are.
   PoseSequence poses = decode_poses(input.clip);
@@ -135,9 +149,16 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
       }
       if (aim[j] >= 0) {
         // Legs follow the decoded joint positions, which carry the contacts more faithfully
-        // than the chain of decoded rotations: turn the bone onto its child's position.
+        // than the chain of decoded rotations: turn the bone onto its child's position. With
+        // the feet pinned, the thigh turns onto the knee that lets the shin reach the ankle.
         const Vec3 bone = rotate(world_rotation[j], poses.translation(f, aim_child[j]));
-        const Vec3 wanted = tracked[static_cast<size_t>(f) * tracked_joints + aim[j]] * to_input_units - world_position[j];
+        Vec3 target = tracked_at(f, aim[j]);
+        if (planted && thigh_ankle[j] >= 0) {
+          const double thigh = length(poses.translation(f, aim_child[j]));
+          const double shin = length(skeleton.joint(thigh_ankle_joint[j]).offset);
+          target = two_bone_knee(world_position[j], tracked_at(f, thigh_ankle[j]), target, thigh, shin);
+        }
+        const Vec3 wanted = target - world_position[j];
         world_rotation[j] = normalized(rotation_between(bone, wanted) * world_rotation[j]);
         poses.rotation(f, j) = normalized(conjugate(parent_rotation) * world_rotation[j]);
       }

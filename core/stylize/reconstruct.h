@@ -19,8 +19,10 @@ struct GeneratedMotion {
 // path from integrating the hip velocity from the input's first root position and facing, and
 // the hips' height from the features. Joints the model does not know keep the input's local
 // rotations; offsets and channel order are the input's. `position_scale` is the one the input
-// was analysed with (model cm per input cm). The result is resampled to the input's frame rate.
+// was analysed with (model cm per input cm). `planted`, when given (per model frame, 30 fps),
+// pins the feet where it says they touch (foot_lock.h). The result is resampled to the input's
+// frame rate.
 Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, const JointNameMap& names,
-                      double position_scale);
+                      double position_scale, const ContactLabels* planted = nullptr);
 
 }  // namespace motionstyle

@@ -115,6 +115,9 @@ struct ModelDescription {
 struct StylizerOptions {
   int max_batch = 16;  // Windows per forward pass (bench/RESULTS.md: past ~8-16 it gets slower).
   int overlap = 20;    // Frames shared by neighbouring windows, blended with linear ramps.
+  // Pin the feet of every generated motion where f_delta of its hip velocity says they touch
+  // (core/stylize/foot_lock.h); off gives the manifold's decoded feet as they are.
+  bool lock_feet = true;
 };
 
 class Stylizer {

@@ -123,9 +123,24 @@ GeneratedMotion Stylizer::Impl::blend(const WindowPlan& plan, const torch::Tenso
   return out;
 }
 
+ContactLabels Stylizer::Impl::planted_feet(const HipVelocity& hip) const {
+  std::vector<float> normalised = normalised_hip(hip, scaling.hip_scale);
+  const torch::Tensor h = torch::from_blob(normalised.data(), {1, hip.frames(), 4});
+  const torch::Tensor down = (bundle->contact_net()->forward(h)[0] > 0).to(torch::kUInt8).contiguous();
+  const uint8_t* d = down.data_ptr<uint8_t>();
+  ContactLabels out(hip.frames());
+  for (int f = 0; f < hip.frames(); ++f) out[f] = {d[2 * f], d[2 * f + 1]};
+  return out;
+}
+
 Result<StylizedMotion> Stylizer::Impl::finish(const PreparedMotion& input, const GeneratedMotion& motion) const {
   StylizedMotion out;
-  out.clip = reconstruct_clip(input.analysis, motion, input.names, input.position_scale);
+  if (options.lock_feet) {
+    const ContactLabels planted = planted_feet(motion.hip);
+    out.clip = reconstruct_clip(input.analysis, motion, input.names, input.position_scale, &planted);
+  } else {
+    out.clip = reconstruct_clip(input.analysis, motion, input.names, input.position_scale);
+  }
   // A clip within the input limits always decodes to finite values; should one ever not, the
   // caller gets an error rather than a file full of NaN.
   for (double v : out.clip.values) {

@@ -56,6 +56,8 @@ struct Stylizer::Impl {
 
   // Window outputs ([W, T, F] features, [W, T, 4] hip, normalised) blended over the plan.
   GeneratedMotion blend(const WindowPlan& plan, const torch::Tensor& features, const torch::Tensor& hip) const;
+  // Where f_delta of a hip velocity (cm per frame) says each foot touches, per frame.
+  ContactLabels planted_feet(const HipVelocity& hip) const;
   // A generated motion on the input's skeleton, with its detected contacts.
   Result<StylizedMotion> finish(const PreparedMotion& input, const GeneratedMotion& motion) const;
 };

@@ -1,0 +1,27 @@
+// Feet held still where the motion says they are planted: the decoded joint positions of a
+// generated motion slide a little (the manifold's per-frame errors), which reads as foot skating
+// and blurs the contact timing. Each contact segment's ankle and toe are pinned to their mean
+// ground position, easing in and out, and the knee is placed by two-bone IK so the leg reaches.
+#pragma once
+
+#include <vector>
+
+#include "core/motion/contacts.h"
+#include "core/motion/math.h"
+
+namespace motionstyle {
+
+// Frames eased between the decoded and the pinned positions at each end of a contact segment.
+constexpr int kFootLockBlendFrames = 3;
+
+// Pins, in `tracked` (frames x feature joints, world, model cm), the ankle and toe of each foot
+// over every segment where `planted` says it touches and the decoded ankle is near the floor:
+// their ground-plane (x, z) held at the segment's mean, their height kept.
+void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted);
+
+// Where the knee goes for the hip at `hip` to put the ankle at `ankle` with bones of lengths
+// `thigh` and `shin`, bending toward `pole` (the decoded knee). An ankle out of reach leaves the
+// leg straight toward it.
+Vec3 two_bone_knee(const Vec3& hip, const Vec3& ankle, const Vec3& pole, double thigh, double shin);
+
+}  // namespace motionstyle
