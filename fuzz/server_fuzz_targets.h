@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/motion/gltf.h"
 #include "server/http_parser.h"
 #include "server/json_fields.h"
 #include "server/request_headers.h"
@@ -23,6 +24,24 @@ inline void check(bool condition) {
 // An error must be short whatever the input (its message quotes input only in part).
 inline void check_error(const server::ApiError& e) {
   check(std::string_view(e.what()).size() < 4096 && e.field.size() < 4096);
+}
+
+// The glTF reader (a .glb or a .gltf): every refusal says why, and what it reads writes back
+// into the file (or is refused, saying why) and reads again on the same skeleton.
+inline void fuzz_gltf(const uint8_t* data, size_t size) {
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  // Small limits keep each run fast; the code paths are the same as with the defaults.
+  BvhLimits limits;
+  limits.max_frames = 2000;
+  limits.max_values = 200000;
+  auto clip = parse_gltf(bytes, limits);
+  if (!clip.ok()) return check(!clip.message().empty());
+  const Clip& c = clip.value().clip;
+  check(c.values.size() == static_cast<size_t>(c.frames) * c.stride());
+  auto answer = write_gltf_answer(*clip.value().source, c);
+  if (!answer.ok()) return check(!answer.message().empty());
+  auto again = parse_gltf(answer.value(), limits);
+  check(again.ok() && again.value().clip.skeleton->joint_count() == c.skeleton->joint_count());
 }
 
 // The HTTP request parser, fed in pieces whose sizes the first bytes choose.

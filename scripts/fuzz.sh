@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and fuzzes each for N seconds
-# (default 600): scripts/fuzz.sh [seconds] [target...]; targets: bvh_reader http_request
-# request_body query_and_headers (default: all, one after the other).
+# (default 600): scripts/fuzz.sh [seconds] [target...]; targets: bvh_reader gltf_reader
+# http_request request_body query_and_headers (default: all, one after the other).
 # New inputs go to fuzz/corpus-work/TARGET (ignored); crashes to fuzz/crashes/, to be kept as
 # regression tests. To keep what a run found, minimise it into the committed seed corpus,
 # which the test suite replays:
@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(bvh_reader http_request request_body query_and_headers)
+[ ${#targets[@]} -gt 0 ] || targets=(bvh_reader gltf_reader http_request request_body query_and_headers)
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DMOTIONSTYLE_BUILD_FUZZ=ON -DMOTIONSTYLE_BUILD_TESTS=OFF -DMOTIONSTYLE_BUILD_BENCH=OFF >/dev/null
 for t in "${targets[@]}"; do cmake --build build-fuzz -j2 --target "${t}_fuzzer"; done

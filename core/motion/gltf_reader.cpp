@@ -72,10 +72,25 @@ NodeTransform node_transform(const tinygltf::Node& node) {
   }
   if (node.translation.size() == 3) t.translation = {node.translation[0], node.translation[1], node.translation[2]};
   if (node.rotation.size() == 4) {
-    t.rotation = normalized(Quat{node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]});
+    const Quat q{node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]};
+    // A zero quaternion stays unnormalised (NaN-free), and usable() refuses it.
+    t.rotation = dot(q, q) > 1e-12 ? normalized(q) : q;
   }
   if (node.scale.size() == 3) t.scale = (node.scale[0] + node.scale[1] + node.scale[2]) / 3;
   return t;
+}
+
+// A node transform the maths can take: finite, within the BVH reader's bounds, a scale that can
+// be inverted, a rotation that is one.
+bool usable(const NodeTransform& t) {
+  const double values[] = {t.translation.x, t.translation.y, t.translation.z, t.rotation.w, t.rotation.x,
+                           t.rotation.y,    t.rotation.z,    t.scale};
+  for (const double v : values) {
+    if (!std::isfinite(v) || std::fabs(v) > kBvhMaxMagnitude) return false;
+  }
+  // Scales of 0.01 (a rig in centimetres under a scene in metres) and 100 are common; far past
+  // them the inverse transforms an answer needs leave the numbers' range.
+  return t.scale >= 1e-3 && t.scale <= 1e3 && std::fabs(dot(t.rotation, t.rotation) - 1.0) < 1e-6;
 }
 
 // An accessor's values as floats, checked against its buffer (tinygltf does not check all).
@@ -275,6 +290,11 @@ Result<GltfClip> parse_gltf(std::string_view bytes, const BvhLimits& limits) {
   }
   // Static world transforms at rest, through every ancestor (a cycle was ruled out above: each
   // node has one parent, and a chain longer than the node count would repeat one).
+  for (int n = 0; n < node_count; ++n) {
+    if (!usable(node_transform(model.nodes[n]))) {
+      return Status::Error("node " + std::to_string(n) + " has a transform that is not finite, not invertible or too large");
+    }
+  }
   std::vector<NodeTransform> rest_world(node_count);
   for (int n = 0; n < node_count; ++n) {
     std::vector<int> chain;
@@ -284,6 +304,7 @@ Result<GltfClip> parse_gltf(std::string_view bytes, const BvhLimits& limits) {
     }
     NodeTransform world;
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) world = world * node_transform(model.nodes[*it]);
+    if (!usable(world)) return Status::Error("node " + std::to_string(n) + " is placed beyond 1e6 or scaled past 1000x");
     rest_world[n] = world;
   }
 
@@ -426,6 +447,11 @@ Result<GltfClip> parse_gltf(std::string_view bytes, const BvhLimits& limits) {
   for (int b = 0; b < poses.joints; ++b) source->joints.push_back(joints[source_index[b]]);
   GltfClip out;
   out.clip = encode_poses(skeleton, poses);
+  for (const double v : out.clip.values) {
+    if (!std::isfinite(v) || std::fabs(v) > kBvhMaxMagnitude) {
+      return Status::Error("the animation moves a joint beyond 1e6 from the origin");
+    }
+  }
   out.source = std::move(source);
   return out;
 }

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "core/motion/base64.h"
@@ -104,6 +106,18 @@ NodeTracks node_tracks(const Clip& clip, const std::vector<GltfJoint>& joints, d
   return out;
 }
 
+// Whether every value is one the reader takes back (finite, magnitude at most 1e6).
+bool within_range(const NodeTracks& tracks) {
+  const auto fits = [](const std::vector<float>& values) {
+    return std::all_of(values.begin(), values.end(), [](float v) { return std::isfinite(v) && std::fabs(v) <= kBvhMaxMagnitude; });
+  };
+  if (!fits(tracks.times)) return false;
+  for (size_t j = 0; j < tracks.rotations.size(); ++j) {
+    if (!fits(tracks.rotations[j]) || !fits(tracks.translations[j])) return false;
+  }
+  return true;
+}
+
 // An animation over `nodes` (node index per joint) from `tracks`, its data added to `block`.
 json animation_json(const std::string& name, const NodeTracks& tracks, const std::vector<int>& nodes,
                     AccessorBlock* block) {
@@ -132,6 +146,9 @@ Result<std::string> write_gltf_answer(const GltfSource& source, const Clip& answ
     nodes[j] = source.joints[j].node;
   }
   const NodeTracks tracks = node_tracks(answer, source.joints, source.start_time, 1.0, translate);
+  if (!within_range(tracks)) {
+    return Status::Error("the answer does not fit the file's node transforms (values past 1e6)");
+  }
 
   json document = source.document;
   json& buffers = document["buffers"];

@@ -26,6 +26,7 @@ int replay(const std::string& corpus, void (*target)(const uint8_t*, size_t)) {
 TEST(FuzzCorpus, HttpRequestParser) { EXPECT_GT(replay("http_request", fuzz::fuzz_http_request), 0); }
 TEST(FuzzCorpus, RequestBodies) { EXPECT_GT(replay("request_body", fuzz::fuzz_request_body), 0); }
 TEST(FuzzCorpus, QueryStringsAndHeaders) { EXPECT_GT(replay("query_and_headers", fuzz::fuzz_query_and_headers), 0); }
+TEST(FuzzCorpus, GltfReader) { EXPECT_GT(replay("gltf_reader", fuzz::fuzz_gltf), 0); }
 
 }  // namespace
 }  // namespace motionstyle::testing

@@ -93,8 +93,10 @@ TEST(Server, ConcurrentBatchedResultsEqualUnbatchedOnes) {
     ASSERT_TRUE(j.contains("motion"));
     // Degrees and cm. The networks run in float32 and other batch sizes give the same sums in
     // another order (OpenBLAS tiles rows by position in the batch; oneDNN off changes nothing):
-    // measured up to 5.6e-5 on the written channels, so 1e-5 there is out of float32's reach.
-    EXPECT_LT(largest_difference(j["motion"]["frames"], alone["motion"]["frames"]), 1e-4);
+    // measured up to 5.6e-5 on the written channels without the foot lock. The lock's two-bone
+    // IK turns a nearly straight knee by the square root of a small difference, which magnifies
+    // those: up to 2.5e-3 with it (and back under 1e-4 with StylizerOptions::lock_feet off).
+    EXPECT_LT(largest_difference(j["motion"]["frames"], alone["motion"]["frames"]), 1e-2);
   }
 }
 
