@@ -73,9 +73,7 @@ motionstyle_warnings(motionstyle-train)
 
 # The engine: transfer, interpolation, speed and hip control, contact editing, projection.
 add_library(motionstyle_stylize
-  stylize/adain_baseline.cpp
   stylize/contact_editing.cpp
-  stylize/evaluation.cpp
   stylize/foot_lock.cpp
   stylize/prepared_motion.cpp
   stylize/quality_report.cpp
@@ -87,7 +85,17 @@ target_link_libraries(motionstyle_stylize PUBLIC motionstyle_core)
 target_precompile_headers(motionstyle_stylize PRIVATE nn/torch_pch.h)
 motionstyle_warnings(motionstyle_stylize)
 
-add_executable(motionstyle-eval stylize/eval_main.cpp)
-target_link_libraries(motionstyle-eval PRIVATE motionstyle_stylize)
+# The paper's tables on the validation split, next to baselines: above the engine and the
+# training data (the engine itself never includes core/train).
+add_library(motionstyle_evaluation
+  evaluation/adain_baseline.cpp
+  evaluation/evaluation.cpp
+)
+target_link_libraries(motionstyle_evaluation PUBLIC motionstyle_stylize)
+target_precompile_headers(motionstyle_evaluation PRIVATE nn/torch_pch.h)
+motionstyle_warnings(motionstyle_evaluation)
+
+add_executable(motionstyle-eval evaluation/eval_main.cpp)
+target_link_libraries(motionstyle-eval PRIVATE motionstyle_evaluation)
 target_precompile_headers(motionstyle-eval PRIVATE nn/torch_pch.h)
 motionstyle_warnings(motionstyle-eval)

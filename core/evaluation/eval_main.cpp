@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/nn/threads.h"
-#include "core/stylize/evaluation.h"
+#include "core/evaluation/evaluation.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "core/stylize/adain_baseline.h"
+#include "core/evaluation/adain_baseline.h"
 
 #include <cmath>
 

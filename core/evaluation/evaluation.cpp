@@ -1,4 +1,4 @@
-#include "core/stylize/evaluation.h"
+#include "core/evaluation/evaluation.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "core/metrics/motion_fmd.h"
 #include "core/metrics/trajectory_error.h"
 #include "core/motion/bvh.h"
-#include "core/stylize/adain_baseline.h"
+#include "core/evaluation/adain_baseline.h"
 
 namespace motionstyle {
 namespace {
