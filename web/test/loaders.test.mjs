@@ -3,7 +3,7 @@
 // Real motionstyle server on loopback, real Blender export, three.js from web/node_modules.
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
-import { spawn, spawnSync } from "node:child_process";
+import { spawnSync } from "node:child_process";
 import { mkdtempSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join } from "node:path";
@@ -11,6 +11,7 @@ import { fileURLToPath } from "node:url";
 import { AnimationMixer, Vector3 } from "three";
 import { BVHLoader } from "three/examples/jsm/loaders/BVHLoader.js";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
+import { startMotionstyle } from "./motionstyle_server.mjs";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 const build = process.env.MOTIONSTYLE_BUILD_DIR || join(root, "build");
@@ -19,22 +20,9 @@ const blenderGlb = join(root, "tests", "data", "blender", "walk.glb");
 
 let server;
 
-function startMotionstyle() {
-  return new Promise((resolve, reject) => {
-    const child = spawn(join(build, "server", "motionstyle-server"),
-                        ["--port", "0", "--models", join(root, "models", "default"), "--workers", "1"],
-                        { stdio: ["ignore", "pipe", "ignore"] });
-    let seen = "";
-    child.stdout.on("data", (chunk) => {
-      seen += chunk;
-      const m = seen.match(/127\.0\.0\.1:(\d+)/);
-      if (m) resolve({ child, url: `http://127.0.0.1:${m[1]}` });
-    });
-    child.on("exit", (code) => reject(new Error(`motionstyle-server exited (${code}) before listening`)));
-  });
-}
-
-before(async () => { server = await startMotionstyle(); });
+before(async () => {
+  server = await startMotionstyle(join(build, "server", "motionstyle-server"), root, ["--workers", "1"]);
+});
 after(() => server?.child.kill("SIGTERM"));
 
 async function post(path, body, type) {

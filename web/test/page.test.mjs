@@ -3,13 +3,13 @@
 // other origins (one allowed by --cors-origins, one not).
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
-import { spawn } from "node:child_process";
 import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import http from "node:http";
 import { tmpdir } from "node:os";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
+import { startMotionstyle as startServer } from "./motionstyle_server.mjs";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 const serverBinary = process.env.MOTIONSTYLE_SERVER_BINARY || join(root, "build", "server", "motionstyle-server");
@@ -25,18 +25,7 @@ function originServer() {
 }
 
 function startMotionstyle(extra) {
-  return new Promise((resolve, reject) => {
-    const child = spawn(serverBinary, ["--port", "0", "--models", join(root, "models", "default"),
-                                       "--web-dir", join(root, "web", "dist"), "--workers", "2", ...extra],
-                        { stdio: ["ignore", "pipe", "ignore"] });
-    let seen = "";
-    child.stdout.on("data", (chunk) => {
-      seen += chunk;
-      const m = seen.match(/127\.0\.0\.1:(\d+)/);
-      if (m) resolve({ child, url: `http://127.0.0.1:${m[1]}` });
-    });
-    child.on("exit", (code) => reject(new Error(`motionstyle-server exited (${code}) before listening`)));
-  });
+  return startServer(serverBinary, root, ["--web-dir", join(root, "web", "dist"), "--workers", "2", ...extra]);
 }
 
 let allowed, denied, open, keyed, browser;
