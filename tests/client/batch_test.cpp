@@ -7,6 +7,9 @@
 #include <fstream>
 
 #include "client_process.h"
+#include "core/motion/bvh.h"
+#include "core/motion/gltf.h"
+#include "core/motion/up_axis.h"
 #include "fake_server.h"
 #include "server/server_process.h"
 
@@ -168,6 +171,35 @@ TEST(Batch, AKilledRunResumesWithExactlyTheMissingJobs) {
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
     EXPECT_NE(entry.path().filename().string()[0], '.') << "a temporary file was left: " << entry.path();
   }
+}
+
+TEST(Batch, GltfAndZUpClipsGoByExtensionAndComeBackInTheirForm) {
+  ServerProcess server({"--workers", "2"});
+  const std::string dir = scratch_dir() + "/batch_gltf";
+  fs::create_directories(dir);
+  const std::string blender = source_path("tests/data/blender/");
+  std::ofstream(dir + "/m.csv") << "content,style,output\n"
+                                << blender << "walk.glb,elderly,walk_elderly.glb\n"
+                                << blender << "walk_z_up.bvh,feminine,walk_feminine.bvh\n"
+                                << sample_path("dataset-2_run_active_003") << ",exhausted,run_exhausted.glb\n";
+  const std::string out = dir + "/out";
+  ASSERT_EQ(run_client({"batch", dir + "/m.csv", "--out-dir", out, "--server",
+                        "http://127.0.0.1:" + std::to_string(server.port()), "--progress", "none"},
+                       dir + "/summary.json", dir + "/log"),
+            0)
+      << read_text(dir + "/log");
+  // The GLB answer is a copy of Blender's file (its mesh is still there); the BVH one is Z-up;
+  // the BVH content asked for as .glb is a new GLB holding its skeleton.
+  const std::string copy = read_text(out + "/walk_elderly.glb");
+  auto glb = parse_gltf(copy);
+  ASSERT_TRUE(glb.ok()) << glb.message();
+  EXPECT_NE(copy.find("\"meshes\""), std::string::npos);
+  auto bvh = parse_bvh(read_text(out + "/walk_feminine.bvh"));
+  ASSERT_TRUE(bvh.ok()) << bvh.message();
+  EXPECT_EQ(detect_up_axis(bvh.value()).value(), UpAxis::kZ);
+  auto made = parse_gltf(read_text(out + "/run_exhausted.glb"));
+  ASSERT_TRUE(made.ok()) << made.message();
+  EXPECT_EQ(made.value().clip.skeleton->joint_count(), 22);
 }
 
 TEST(Batch, RejectsAManifestWhoseOutputLeavesTheFolder) {
