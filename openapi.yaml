@@ -9,8 +9,8 @@ info:
     Motion style transfer with separate control of style, foot-contact timing and trajectory
     (Tang et al., SIGGRAPH Asia 2024). Motions travel as BVH text inside JSON, as the same data in JSON arrays,
     or as a glTF 2.0 file in base64 (the first skin's animation); an answer uses the form, up axis and
-    rig of its request's motion (proto/motion.schema.json). Motion options (`up_axis`, `rig`,
-    `channels`) go in a motion object, in the request body for all its motions, or in the query
+    rig of its request's motion (proto/motion.schema.json). Motion options (`up_axis`, `units`,
+    `rig`, `channels`) go in a motion object, in the request body for all its motions, or in the query
     string of a raw body; docs/round-trips.md shows the settings for Blender, three.js and glTF tools.
     Every error body is proto/error.response.schema.json. Every response carries X-Request-Id
     (the request's, when it sent one). Send bodies as application/json; /transfer and /project
@@ -129,6 +129,11 @@ components:
       in: query
       description: With a raw body only. Which axis is up in the clip; auto reads it off the body.
       schema: {enum: [auto, y, z], default: auto}
+    units:
+      name: units
+      in: query
+      description: With a raw body only. The clip's length unit; auto reads it off the hip height (under 3 is metres).
+      schema: {enum: [auto, cm, m], default: auto}
     rig:
       name: rig
       in: query
@@ -161,6 +166,7 @@ paths:
         - {name: trajectory_weight, in: query, description: With a raw body only. 0 to 1 (default 0)., schema: {type: number, minimum: 0, maximum: 1}}
         - {$ref: '#/components/parameters/speed_scale'}
         - {$ref: '#/components/parameters/up_axis'}
+        - {$ref: '#/components/parameters/units'}
         - {$ref: '#/components/parameters/rig'}
         - {$ref: '#/components/parameters/channels'}
         - {$ref: '#/components/parameters/X-Request-Id'}
@@ -279,6 +285,7 @@ paths:
       parameters:
         - {$ref: '#/components/parameters/speed_scale'}
         - {$ref: '#/components/parameters/up_axis'}
+        - {$ref: '#/components/parameters/units'}
         - {$ref: '#/components/parameters/rig'}
         - {$ref: '#/components/parameters/channels'}
         - {$ref: '#/components/parameters/X-Request-Id'}

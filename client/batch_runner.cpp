@@ -181,7 +181,8 @@ namespace {
 const char* kBatchUsage =
     "usage: motionstyle batch MANIFEST --out-dir DIR [--server URL[,URL...]] [--concurrency N] [--range A-B]\n"
     "         [--api-key KEY] [--retries N] [--timeout SECONDS] [--progress bar|lines|none] [--summary FILE]\n"
-    "         [--joint-map MAP.json] [--up-axis auto|y|z] [--rig NAME] [--channels input|rotations]\n"
+    "         [--joint-map MAP.json] [--up-axis auto|y|z] [--units auto|cm|m] [--rig NAME]\n"
+    "         [--channels input|rotations]\n"
     "  MANIFEST: CSV with a header row, or a JSON list of objects, with the columns content, style (a clip\n"
     "  path or a style name), output (under DIR), and optionally style_weight, contact_weight,\n"
     "  trajectory_weight, speed_scale, trajectory. Rows count from 1; --range 11-20 runs those rows only.\n"
@@ -193,7 +194,7 @@ const char* kBatchUsage =
 
 int run_batch(const std::vector<std::string>& args) {
   Arguments a(args, {"--out-dir", "--server", "--concurrency", "--range", "--api-key", "--retries", "--timeout",
-                     "--progress", "--summary", "--joint-map", "--up-axis", "--rig", "--channels"}, {"--count"});
+                     "--progress", "--summary", "--joint-map", "--up-axis", "--units", "--rig", "--channels"}, {"--count"});
   if (a.has("--help")) return std::cout << kBatchUsage, 0;
   BatchOptions options;
   options.concurrency = static_cast<int>(a.number("--concurrency", options.concurrency));

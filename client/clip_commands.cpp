@@ -22,8 +22,8 @@ namespace {
 using nlohmann::json;
 
 const std::vector<std::string> kCommonFlags = {"--models", "--joint-map", "--threads", "-o",       "--server",
-                                               "--api-key", "--timeout",   "--retries", "--up-axis", "--rig",
-                                               "--channels"};
+                                               "--api-key", "--timeout",   "--retries", "--up-axis", "--units",
+                                               "--rig",     "--channels"};
 
 std::vector<std::string> with_common(std::vector<std::string> flags) {
   flags.insert(flags.end(), kCommonFlags.begin(), kCommonFlags.end());
@@ -35,7 +35,8 @@ const char* kWhereUsage =
     "  [--timeout SECONDS] [--retries N], or --local [--models DIR] [--threads N].\n"
     "  Clips: BVH, or glTF 2.0 by extension (.glb, .gltf: the first skin's animation). An output ending\n"
     "  .glb is written as GLB (a copy of the input's file when that was a .glb), else as BVH.\n"
-    "  --up-axis auto|y|z (auto: read off the body), --rig auto|bandai-namco|mixamo|cmu|unreal|rigify|blender,\n"
+    "  --up-axis auto|y|z (auto: read off the body), --units auto|cm|m (auto: by the hip height),\n"
+    "  --rig auto|bandai-namco|mixamo|cmu|unreal|rigify|blender,\n"
     "  --joint-map MAP.json for a rig of other joint names, --channels input|rotations (the output BVH's\n"
     "  layout: rotations for three.js and other readers that add OFFSET to position channels).\n";
 

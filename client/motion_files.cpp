@@ -32,6 +32,7 @@ Result<std::string> file_for_path(const std::string& path, const Clip& clip, Cha
 
 void MotionFileOptions::add_to(json* body) const {
   if (import.up_axis != UpAxis::kAuto) (*body)["up_axis"] = std::string(up_axis_name(import.up_axis));
+  if (import.units) (*body)["units"] = std::string(length_unit_name(*import.units));
   if (import.rig != "auto") (*body)["rig"] = import.rig;
   if (layout != ChannelLayout::kInput) (*body)["channels"] = std::string(channel_layout_name(layout));
 }
@@ -41,6 +42,11 @@ Result<MotionFileOptions> motion_file_options(Arguments& a) {
   const auto up = up_axis_from_name(a.get("--up-axis", "auto"));
   if (!up) return Status::Error(ErrorCode::kInvalidArgument, "--up-axis", "--up-axis must be auto, y or z");
   options.import.up_axis = *up;
+  const std::string units = a.get("--units", "auto");
+  if (units != "auto" && !length_unit_from_name(units)) {
+    return Status::Error(ErrorCode::kInvalidArgument, "--units", "--units must be auto, cm or m");
+  }
+  options.import.units = length_unit_from_name(units);
   options.import.rig = a.get("--rig", "auto");
   if (!is_rig_choice(options.import.rig)) {
     return Status::Error(ErrorCode::kInvalidArgument, "--rig", "--rig must be one of " + rig_choices());

@@ -22,11 +22,11 @@ struct MotionFileOptions {
   ChannelLayout layout = ChannelLayout::kInput;
   nlohmann::json joint_map;  // null: none.
 
-  // The body fields ("up_axis", "rig", "channels") that differ from the defaults.
+  // The body fields ("up_axis", "units", "rig", "channels") that differ from the defaults.
   void add_to(nlohmann::json* body) const;
 };
 
-// Reads --up-axis, --rig, --channels and --joint-map; the error when one is not valid.
+// Reads --up-axis, --units, --rig, --channels and --joint-map; the error when one is not valid.
 Result<MotionFileOptions> motion_file_options(Arguments& a);
 
 bool is_gltf_path(const std::string& path);

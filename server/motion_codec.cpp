@@ -134,6 +134,12 @@ MotionOptions read_motion_options(const json& object, const std::string& field, 
     if (!axis) throw bad_field(join(field, "up_axis"), "'" + join(field, "up_axis") + "' must be \"auto\", \"y\" or \"z\"");
     defaults.up_axis = *axis;
   }
+  if (const auto units = text("units")) {
+    if (*units != "auto" && !length_unit_from_name(*units)) {
+      throw bad_field(join(field, "units"), "'" + join(field, "units") + "' must be \"auto\", \"cm\" or \"m\"");
+    }
+    defaults.units = length_unit_from_name(*units);
+  }
   if (const auto rig = text("rig")) {
     if (!is_rig_choice(*rig)) throw bad_field(join(field, "rig"), "'" + join(field, "rig") + "' must be one of " + rig_choices());
     defaults.rig = *rig;
@@ -147,7 +153,7 @@ MotionOptions read_motion_options(const json& object, const std::string& field, 
 }
 
 MotionInput read_motion(const json& value, const std::string& field, const MotionOptions& defaults, MotionReply* reply) {
-  require_fields(value, field, {"bvh", "gltf", "joint_map", "skeleton", "frame_time", "frames", "up_axis", "rig", "channels"});
+  require_fields(value, field, {"bvh", "gltf", "joint_map", "skeleton", "frame_time", "frames", "up_axis", "units", "rig", "channels"});
   const int forms = value.contains("bvh") + value.contains("gltf") + value.contains("skeleton");
   if (forms > 1 || (value.contains("skeleton") == false && (value.contains("frames") || value.contains("frame_time")))) {
     throw bad_field(field, "'" + field + "' is one of {\"bvh\"}, {\"gltf\"} and {\"skeleton\", \"frame_time\", \"frames\"}");
@@ -180,6 +186,7 @@ MotionInput read_motion(const json& value, const std::string& field, const Motio
 
   ImportOptions import;
   import.up_axis = options.up_axis;
+  import.units = options.units;
   import.rig = options.rig;
   if (value.contains("joint_map")) {
     const json& map = value.at("joint_map");

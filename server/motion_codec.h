@@ -23,6 +23,7 @@ enum class MotionForm { kBvh, kArrays, kGltf };
 // The motion options of a request or of one motion object.
 struct MotionOptions {
   UpAxis up_axis = UpAxis::kAuto;
+  std::optional<LengthUnit> units;  // Empty: "auto".
   std::string rig = "auto";
   ChannelLayout layout = ChannelLayout::kInput;  // Of an answer's BVH.
 };
@@ -35,7 +36,7 @@ struct MotionReply {
   std::shared_ptr<const GltfSource> gltf;  // Set for the glTF form: the file the answer goes into.
 };
 
-// The options "up_axis", "rig" and "channels" of `object` (a body or a motion object), over
+// The options "up_axis", "units", "rig" and "channels" of `object` (a body or a motion object), over
 // `defaults`; 400 naming the field when one is not a known value.
 MotionOptions read_motion_options(const nlohmann::json& object, const std::string& field, MotionOptions defaults = {});
 

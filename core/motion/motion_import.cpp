@@ -29,10 +29,12 @@ Result<ImportedClip> import_clip(Clip clip, const ImportOptions& options) {
   out.report.up_axis = up;
   out.clip = up == UpAxis::kY ? std::move(clip) : change_up_axis(clip, up, UpAxis::kY);
   // Centimetres inside, so that every threshold in cm (contacts, foot skating) means what it says.
-  if (auto height = hip_height(*out.clip.skeleton, out.names); height.ok()) {
+  if (options.units) {
+    out.report.unit = *options.units;
+  } else if (auto height = hip_height(*out.clip.skeleton, out.names); height.ok()) {
     out.report.unit = guess_length_unit(height.value());
-    if (out.report.unit == LengthUnit::kMetres) out.clip = scale_lengths(out.clip, kCentimetresPerMetre);
   }
+  if (out.report.unit == LengthUnit::kMetres) out.clip = scale_lengths(out.clip, kCentimetresPerMetre);
   return out;
 }
 

@@ -13,6 +13,7 @@ namespace motionstyle {
 
 struct ImportOptions {
   UpAxis up_axis = UpAxis::kAuto;
+  std::optional<LengthUnit> units;      // Empty: guessed from the hip height.
   std::string rig = "auto";             // "auto" or a preset's name (rig_presets.h).
   std::optional<JointNameMap> joint_map;  // The user's own names; the rig presets are then not tried.
 };

@@ -60,6 +60,12 @@ std::optional<UpAxis> up_axis_from_name(std::string_view name) {
 
 std::string_view length_unit_name(LengthUnit unit) { return unit == LengthUnit::kMetres ? "m" : "cm"; }
 
+std::optional<LengthUnit> length_unit_from_name(std::string_view name) {
+  if (name == "cm") return LengthUnit::kCentimetres;
+  if (name == "m") return LengthUnit::kMetres;
+  return std::nullopt;
+}
+
 LengthUnit guess_length_unit(double hip_height) {
   return hip_height < 3.0 ? LengthUnit::kMetres : LengthUnit::kCentimetres;
 }

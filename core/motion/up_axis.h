@@ -19,6 +19,8 @@ std::optional<UpAxis> up_axis_from_name(std::string_view name);
 // so one under 3 is in metres.
 enum class LengthUnit { kCentimetres, kMetres };
 std::string_view length_unit_name(LengthUnit unit);       // "cm", "m"
+// "cm", "m"; "auto" (or anything else) gives nullopt.
+std::optional<LengthUnit> length_unit_from_name(std::string_view name);
 LengthUnit guess_length_unit(double hip_height);
 // Every length times `factor`: OFFSETs, End Sites and position channels (metres to centimetres
 // is 100).

@@ -102,8 +102,13 @@ TEST(RoundTrip, AGlbInMetresComesBackInMetres) {
   const double travel = hip_travel(input, UpAxis::kY);
   EXPECT_NEAR(travel, 10.1, 0.2);  // metres
   EXPECT_NEAR(hip_travel(answer, UpAxis::kY), travel, 0.1 * travel);
-  const json out = post_json({{"content", {{"gltf", base64_encode(blender_file("walk_metres.glb"))}}}, {"style", {{"name", "youthful"}}}}, 200);
-  EXPECT_EQ(out["input"]["units"], "m");
+  json body = {{"content", {{"gltf", base64_encode(blender_file("walk_metres.glb"))}}}, {"style", {{"name", "youthful"}}}};
+  EXPECT_EQ(post_json(body, 200)["input"]["units"], "m");
+  // Said explicitly, the unit overrides the guess; anything but auto, cm and m is refused.
+  body["content"]["units"] = "cm";
+  EXPECT_EQ(post_json(body, 200)["input"]["units"], "cm");
+  body["content"]["units"] = "mm";
+  EXPECT_EQ(post_json(body, 400)["error"]["field"], "content.units");
 }
 
 TEST(RoundTrip, RawGlbBodyIsAnsweredWithAGlb) {
