@@ -34,14 +34,15 @@ std::string percent(const ContactLabels& contacts, int foot) {
 
 const char* kUsage =
     "usage: motionstyle inspect CLIP [--json] [--plot OUT.svg] [--joint-map MAP.json] [--rig NAME]\n"
-    "         [--up-axis auto|y|z]\n"
+    "         [--up-axis auto|y|z] [--units auto|cm|m]\n"
     "  Summarises a clip (BVH, or glTF by extension: .glb, .gltf): frames, rate, joints, the rig, up axis\n"
     "  and units it is read as, hip path, foot contacts.\n"
     "  --json        print the summary as JSON (frames, fps, joints, contacts per frame, ...)\n"
     "  --plot FILE   write the paper's Fig. 2 for the clip: hip velocity and contact bars\n"
     "  --joint-map F JSON object mapping model joint names to this rig's names\n"
     "  --rig NAME    auto (default), " "bandai-namco, mixamo, cmu, unreal, rigify or blender\n"
-    "  --up-axis A   auto (default: read off the body), y or z\n";
+    "  --up-axis A   auto (default: read off the body), y or z\n"
+    "  --units U     auto (default: by the hip height), cm or m\n";
 
 }  // namespace
 
@@ -138,14 +139,15 @@ std::string report_json(const InspectReport& r) {
 }
 
 int run_inspect(const std::vector<std::string>& args) {
-  std::string file, plot_path, map_path, rig = "auto", up = "auto";
+  std::string file, plot_path, map_path, rig = "auto", up = "auto", units = "auto";
   bool json = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--json") {
       json = true;
-    } else if ((a == "--plot" || a == "--joint-map" || a == "--rig" || a == "--up-axis") && i + 1 < args.size()) {
-      (a == "--plot" ? plot_path : a == "--joint-map" ? map_path : a == "--rig" ? rig : up) = args[++i];
+    } else if ((a == "--plot" || a == "--joint-map" || a == "--rig" || a == "--up-axis" || a == "--units") &&
+               i + 1 < args.size()) {
+      (a == "--plot" ? plot_path : a == "--joint-map" ? map_path : a == "--rig" ? rig : a == "--up-axis" ? up : units) = args[++i];
     } else if (a == "-h" || a == "--help") {
       std::cout << kUsage;
       return 0;
@@ -162,11 +164,13 @@ int run_inspect(const std::vector<std::string>& args) {
   }
   ImportOptions options;
   const auto up_axis = up_axis_from_name(up);
-  if (!up_axis || !is_rig_choice(rig)) {
-    std::cerr << "motionstyle inspect: --up-axis is auto, y or z; --rig is one of " << rig_choices() << "\n";
+  if (!up_axis || !is_rig_choice(rig) || (units != "auto" && !length_unit_from_name(units))) {
+    std::cerr << "motionstyle inspect: --up-axis is auto, y or z; --units auto, cm or m; --rig one of " << rig_choices()
+              << "\n";
     return 2;
   }
   options.up_axis = *up_axis;
+  options.units = length_unit_from_name(units);
   options.rig = rig;
   if (!map_path.empty()) {
     auto map = read_joint_map(map_path);
