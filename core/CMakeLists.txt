@@ -75,6 +75,7 @@ motionstyle_warnings(motionstyle-train)
 add_library(motionstyle_stylize
   stylize/contact_editing.cpp
   stylize/foot_lock.cpp
+  stylize/path_correction.cpp
   stylize/prepared_motion.cpp
   stylize/quality_report.cpp
   stylize/reconstruct.cpp

@@ -54,6 +54,7 @@ gtest_discover_tests(motionstyle_nn_tests DISCOVERY_TIMEOUT 120)
 # Tests of the engine on the bundled model. No libtorch headers here: only the engine's own.
 add_executable(motionstyle_stylize_tests
   core/stylize/editing_test.cpp
+  core/stylize/path_correction_test.cpp
   core/stylize/transfer_test.cpp
 )
 target_link_libraries(motionstyle_stylize_tests PRIVATE motionstyle_stylize GTest::gtest GTest::gtest_main)

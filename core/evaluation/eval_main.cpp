@@ -13,11 +13,15 @@ namespace {
 const char* kUsage =
     "usage: motionstyle-eval --data PATH [--models DIR] [--seconds S] [--limit N] [--seed N]\n"
     "                        [--threads N] [--out FILE] [--no-foot-lock]\n"
+    "                        [--no-path-correction] [--no-reversal]\n"
     "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
     "  validation clip of at least S seconds (default 3) is cut to S seconds and restyled by\n"
     "  another validation clip of another style; FMD is against the training clips of the\n"
     "  target style. Prints the table; --out also writes it to FILE. --no-foot-lock: the\n"
-    "  manifold's decoded feet as they are (StylizerOptions::lock_feet off).\n";
+    "  manifold's decoded feet as they are (StylizerOptions::lock_feet off).\n"
+    "  --no-path-correction: the transfer network's hip velocity as predicted\n"
+    "  (StylizerOptions::keep_path off). --no-reversal: backward walks restyled as they are\n"
+    "  (StylizerOptions::reverse_backward_motion off).\n";
 
 }  // namespace
 
@@ -38,6 +42,8 @@ int main(int argc, char** argv) {
     else if (a == "--threads" && has_value) threads = std::stoi(argv[++i]);
     else if (a == "--out" && has_value) out = argv[++i];
     else if (a == "--no-foot-lock") engine.lock_feet = false;
+    else if (a == "--no-path-correction") engine.keep_path = false;
+    else if (a == "--no-reversal") engine.reverse_backward_motion = false;
     else {
       std::cerr << "motionstyle-eval: unexpected argument '" << a << "'\n" << kUsage;
       return 2;

@@ -1,6 +1,7 @@
 #include "core/evaluation/evaluation.h"
 
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <map>
 #include <random>
@@ -60,6 +61,12 @@ class Table {
   Table(const Stylizer& stylizer, const std::map<std::string, GaussianFit>* training_velocities)
       : stylizer_(stylizer), training_(training_velocities) {}
 
+  int kind_row(const std::string& kind, const std::string& method) {
+    const int r = row(kind, method);
+    rows_[r].by_kind = true;
+    return r;
+  }
+
   int row(const std::string& experiment, const std::string& method, bool has_trajectory = true,
           bool contacts_from_hip = false) {
     for (size_t i = 0; i < rows_.size(); ++i) {
@@ -85,6 +92,18 @@ class Table {
       const TrajectoryError e = trajectory_error(m.root, *expect.path);
       r.xz_cm += e.xz_cm;
       r.angle += e.angle_rad;
+      const double length = path_length(*expect.path);
+      if (length >= kMinimumPathForPercent) {
+        r.path_error_percent += 100.0 * e.xz_cm / length;
+        r.path_samples += 1;
+      }
+    }
+    if (expect.contacts) {
+      const double drift = planted_foot_drift(m.poses, m.body, *expect.contacts);
+      if (drift >= 0) {
+        r.planted_drift_cm += drift;
+        r.drift_samples += 1;
+      }
     }
     ContactLabels from_hip;
     if (!expect.contacts) {
@@ -110,6 +129,8 @@ class Table {
       r.angle /= n;
       r.style_accuracy /= n;
       r.foot_skating /= n;
+      r.path_error_percent /= std::max(1L, r.path_samples);
+      r.planted_drift_cm /= std::max(1L, r.drift_samples);
       r.contact_precision = counts_[i].precision();
       r.contact_recall = counts_[i].recall();
       // FMD per target style against that style's training clips, averaged over the styles.
@@ -206,6 +227,18 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   const int projected_content = table.row("Projection", "Content, projected", true, false);
   const int projected_adain = table.row("Projection", "AdaIN output, projected", true, true);
   const int projected_ablation = table.row("Projection", "Ablation output, projected", true, true);
+  // The style experiment again, by kind of content motion, and on clips played backwards.
+  const int locomotion = table.kind_row("Locomotion", kOurs);
+  const int locomotion_content = table.kind_row("Locomotion", kContent);
+  const int in_place = table.kind_row("In place", kOurs);
+  const int in_place_content = table.kind_row("In place", kContent);
+  const int turns = table.kind_row("Sharp turns", kOurs);
+  const int turns_content = table.kind_row("Sharp turns", kContent);
+  const int reversed = table.kind_row("Time-reversed locomotion", kOurs);
+  const int reversed_content = table.kind_row("Time-reversed locomotion", kContent);
+  // Contact 1.0 where a timing can be transferred at all: both clips walk or run.
+  const int walking_timing = table.kind_row("Contact 1.0, locomotion from locomotion", kOurs);
+  const int walking_timing_content = table.kind_row("Contact 1.0, locomotion from locomotion", kContent);
 
   double data_skating = 0;
   const int batch_pairs = std::max(1, options.requests_per_batch / 8);
@@ -215,6 +248,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     std::vector<Planned> planned;
     std::vector<ProjectRequest> projections;
     std::vector<Planned> projected;
+    std::deque<EvalClip> backwards;
     for (size_t p = first; p < last; ++p) {
       const EvalClip& c = validation[pairs[p].first];
       const EvalClip& s = validation[pairs[p].second];
@@ -238,6 +272,32 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
       add(scaling05, {1, 0, 0}, 0.5, std::nullopt, {path_of(c.analysis.hip, content_path, 0.5), &c.analysis.contacts, s.style});
       add(scaling15, {1, 0, 0}, 1.5, std::nullopt, {path_of(c.analysis.hip, content_path, 1.5), &c.analysis.contacts, s.style});
       add(replacing, {1, 0, 0}, 1, style, {style_path, &s.analysis.contacts, s.style});
+
+      const bool stands = path_length(content_path) < kInPlacePathCm;
+      const int kind = stands ? in_place : locomotion;
+      add(kind, {1, 0, 0}, 1, std::nullopt, keep);
+      table.measure(stands ? in_place_content : locomotion_content, c.clip, keep);
+      if (!stands && path_length(s.analysis.root) >= kInPlacePathCm) {
+        const Expectation timing{content_path, &s.analysis.contacts, s.style};
+        add(walking_timing, {1, 1, 0}, 1, std::nullopt, timing);
+        table.measure(walking_timing_content, c.clip, timing);
+      }
+      if (heading_change(content_path) > kSharpTurnRadians) {
+        add(turns, {1, 0, 0}, 1, std::nullopt, keep);
+        table.measure(turns_content, c.clip, keep);
+      }
+      if (!stands) {
+        Clip back = time_reversed(c.clip);
+        auto a = analyse_clip(back);
+        if (!a.ok()) return Status::Error("time-reversed clip: " + a.message());
+        // A deque: the expectations point at its clips' contacts until the batch is measured.
+        backwards.push_back({std::move(back), std::move(a.value()), c.style});
+        const EvalClip& b = backwards.back();
+        const Expectation back_keep{b.analysis.root, &b.analysis.contacts, s.style};
+        requests.push_back({{b.clip, {}}, {style, ""}, std::nullopt, std::nullopt, {1, 0, 0}, 1});
+        planned.push_back({reversed, back_keep});
+        table.measure(reversed_content, b.clip, back_keep);
+      }
 
       // The baselines that need no network.
       table.measure(style1_content, c.clip, keep);
@@ -284,6 +344,7 @@ std::string EvaluationReport::markdown() const {
   out << "| Experiment | Method | XZ (cm) | Angle (rad) | FMD | SA | Ct P | Ct R | Fv |\n"
       << "|---|---|---|---|---|---|---|---|---|\n";
   for (const EvaluationRow& r : rows) {
+    if (r.by_kind) continue;
     const char* star = r.contacts_from_hip ? "*" : "";
     out.precision(2);
     out << "| " << r.experiment << " | " << r.method << " | " << r.xz_cm << " | ";
@@ -299,6 +360,24 @@ std::string EvaluationReport::markdown() const {
   out.precision(2);
   out << "\nFv of the data (the content clips themselves): " << data_foot_skating << ". " << pairs
       << " pairs; " << std::lround(seconds_taken) << " s.\n";
+  out << "\nThe style experiment (style 1.0) by kind of content motion. Path error: XZ over the length"
+         " of the requested path (paths of " << kMinimumPathForPercent << " cm or more). Drift: how far a"
+         " foot planted in the requested contacts moves on the ground during the stance.\n\n"
+      << "| Motion | Method | clips | XZ (cm) | Path error (%) | Drift (cm) | SA | Ct P | Ct R | Fv |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const EvaluationRow& r : rows) {
+    if (!r.by_kind) continue;
+    out.precision(2);
+    out << "| " << r.experiment << " | " << r.method << " | " << r.samples << " | " << r.xz_cm << " | ";
+    out.precision(1);
+    if (r.path_samples > 0) out << r.path_error_percent; else out << "-";
+    out.precision(2);
+    out << " | " << r.planted_drift_cm << " | ";
+    out.precision(3);
+    out << r.style_accuracy << " | " << r.contact_precision << " | " << r.contact_recall << " | ";
+    out.precision(2);
+    out << r.foot_skating << " |\n";
+  }
   return out.str();
 }
 

@@ -12,6 +12,13 @@
 
 namespace motionstyle {
 
+// Shorter requested paths are not given a path error in %: the clip stands (see XZ instead).
+constexpr double kMinimumPathForPercent = 100.0;
+// A content clip is "in place" when its root covers less than this over the clip (cm), and a
+// "sharp turn" when its facing turns more than this (radians, 45 degrees).
+constexpr double kInPlacePathCm = 50.0;
+constexpr double kSharpTurnRadians = 0.785;
+
 struct EvaluationOptions {
   double seconds = 3.0;  // Every content and style clip is cut to its first this many seconds.
   int limit = 0;         // Pairs to evaluate; 0 = one per validation clip.
@@ -24,9 +31,13 @@ struct EvaluationRow {
   std::string experiment, method;
   bool has_trajectory = true;
   bool contacts_from_hip = false;  // Ct P/R against f_delta(h) of the output (the paper's *).
+  bool by_kind = false;            // A row of the second table: the style experiment by kind of motion.
   double xz_cm = 0, angle = 0, fmd = 0, style_accuracy = 0, contact_precision = 0, contact_recall = 0,
          foot_skating = 0;
-  long samples = 0;
+  // XZ over the length of the requested path, in %, for requested paths of at least
+  // kMinimumPathForPercent cm; and planted_foot_drift against the requested contacts.
+  double path_error_percent = 0, planted_drift_cm = 0;
+  long samples = 0, path_samples = 0, drift_samples = 0;
 };
 
 struct EvaluationReport {

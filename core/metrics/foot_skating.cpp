@@ -37,4 +37,40 @@ std::vector<FootTrack> foot_tracks_above_floor(const FootJoints& feet) {
   return tracks;
 }
 
+namespace {
+
+double ground_distance(const Vec3& a, const Vec3& b) { return std::hypot(a.x - b.x, a.z - b.z); }
+
+// The farthest joint `j` gets on the ground from where it was at frame `begin`, over [begin, end).
+double wander(const GlobalPoses& poses, int j, int begin, int end) {
+  double farthest = 0;
+  for (int f = begin; f < end; ++f) farthest = std::max(farthest, ground_distance(poses.position(f, j), poses.position(begin, j)));
+  return farthest;
+}
+
+}  // namespace
+
+double planted_foot_drift(const GlobalPoses& poses, const BodyJoints& body, const ContactLabels& planted) {
+  const int frames = std::min(poses.frames, static_cast<int>(planted.size()));
+  const int ankles[2] = {body.ankle_left, body.ankle_right}, toes[2] = {body.toe_left, body.toe_right};
+  double sum = 0;
+  int stances = 0;
+  for (int foot = 0; foot < 2; ++foot) {
+    for (int begin = 0; begin < frames;) {
+      if (!planted[begin][foot]) {
+        ++begin;
+        continue;
+      }
+      int end = begin;
+      while (end < frames && planted[end][foot]) ++end;
+      if (end - begin >= kMinimumStanceFrames) {
+        sum += std::min(wander(poses, ankles[foot], begin, end), wander(poses, toes[foot], begin, end));
+        ++stances;
+      }
+      begin = end;
+    }
+  }
+  return stances == 0 ? -1.0 : sum / stances;
+}
+
 }  // namespace motionstyle

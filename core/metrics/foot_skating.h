@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/motion/contacts.h"
+#include "core/motion/kinematics.h"
 
 namespace motionstyle {
 
@@ -23,5 +24,16 @@ std::vector<FootTrack> foot_tracks_above_floor(const FootJoints& feet);
 
 // Mean of v * clamp(2 - 2^(h/H), 0, 1) over the frames of all the tracks.
 double foot_skating(const std::vector<FootTrack>& tracks, double H = kFootSkatingHeight);
+
+// Segments shorter than this (frames) are not counted by planted_foot_drift: a touch that
+// brief is a contact change, not a stance.
+constexpr int kMinimumStanceFrames = 5;
+
+// How far planted feet wander, cm: for every stance of at least kMinimumStanceFrames frames in
+// `planted`, the farthest the foot's contact point moves on the ground from where it was at the
+// stance's first frame, averaged over the stances. The contact point is the ankle or the toe,
+// whichever moves less (a walk rolls from heel to toe, so one of the two stays put). Returns
+// -1 when there is no such stance.
+double planted_foot_drift(const GlobalPoses& poses, const BodyJoints& body, const ContactLabels& planted);
 
 }  // namespace motionstyle

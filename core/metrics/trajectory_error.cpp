@@ -19,4 +19,19 @@ TrajectoryError trajectory_error(const RootTrajectory& actual, const RootTraject
   return e;
 }
 
+double path_length(const RootTrajectory& path) {
+  double length = 0;
+  for (int f = 1; f < path.frames(); ++f) {
+    const Vec3 d = path.positions[f] - path.positions[f - 1];
+    length += std::sqrt(d.x * d.x + d.z * d.z);
+  }
+  return length;
+}
+
+double heading_change(const RootTrajectory& path) {
+  double turn = 0;
+  for (int f = 1; f < path.frames(); ++f) turn += wrap_angle(path.yaw[f] - path.yaw[f - 1]);
+  return std::fabs(turn);
+}
+
 }  // namespace motionstyle

@@ -14,4 +14,11 @@ struct TrajectoryError {
 // requested hip velocity from the output's first root to compare like with like).
 TrajectoryError trajectory_error(const RootTrajectory& actual, const RootTrajectory& requested);
 
+// Ground distance the root covers, cm (the sum of its frame-to-frame steps).
+double path_length(const RootTrajectory& path);
+
+// How far the facing turns from the first frame to the last, radians, unwrapped (a U-turn is
+// pi, two full circles 4 pi); the frame-to-frame sway of a gait cancels out.
+double heading_change(const RootTrajectory& path);
+
 }  // namespace motionstyle

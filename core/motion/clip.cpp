@@ -1,5 +1,6 @@
 #include "core/motion/clip.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace motionstyle {
@@ -84,6 +85,14 @@ Clip encode_poses(std::shared_ptr<const Skeleton> skeleton, const PoseSequence& 
     }
   }
   return clip;
+}
+
+Clip time_reversed(const Clip& clip) {
+  Clip out = clip;
+  for (int f = 0; f < clip.frames; ++f) {
+    std::copy_n(clip.frame(clip.frames - 1 - f), clip.stride(), out.frame(f));
+  }
+  return out;
 }
 
 }  // namespace motionstyle

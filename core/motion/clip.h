@@ -49,4 +49,7 @@ PoseSequence decode_poses(const Clip& clip);
 Clip encode_poses(std::shared_ptr<const Skeleton> skeleton, const PoseSequence& poses,
                   const double* first_frame_hint = nullptr);
 
+// The clip played backwards, frame for frame: a walk becomes a backward walk.
+Clip time_reversed(const Clip& clip);
+
 }  // namespace motionstyle

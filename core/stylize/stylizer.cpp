@@ -1,5 +1,6 @@
 #include "core/stylize/stylizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "core/motion/message_text.h"
 #include "core/motion/resample.h"
 #include "core/stylize/limits.h"
+#include "core/stylize/path_correction.h"
 #include "core/stylize/stylizer_impl.h"
 
 namespace motionstyle {
@@ -21,6 +23,7 @@ struct TransferJob {
   torch::Tensor target_style;         // [style_dim]
   const WindowCodes* timing_target;   // Window k of the content takes window k mod W of these.
   const WindowCodes* trajectory_target;
+  const PreparedMotion* trajectory_motion;  // The clip trajectory_target was encoded from.
   const PreparedMotion* hip_from;     // Replaces the predicted hip when set.
   StyleFactors factors;
   double speed_scale;
@@ -48,6 +51,22 @@ Status check_factors(const StyleFactors& f, double speed_scale) {
 
 Status unknown_style(const std::string& name, const std::string& field) {
   return Status::Error(ErrorCode::kUnknownStyle, field, "unknown style name '" + quoted_prefix(name) + "' (GET /styles lists them)");
+}
+
+// Slower backwards than this (cm per frame at 30 fps: 15 cm/s), or sideways more than
+// backwards, a clip is not a backward walk.
+constexpr double kBackwardSpeed = 0.5;
+
+bool walks_backward(const PreparedMotion& motion) {
+  Vec3 mean;
+  for (const Vec3& v : motion.analysis.hip.velocity) mean = mean + v;
+  mean = mean * (1.0 / std::max<size_t>(1, motion.analysis.hip.velocity.size()));
+  return mean.z < -kBackwardSpeed && -mean.z > std::fabs(mean.x);
+}
+
+void reverse_in_time(StylizedMotion* motion) {
+  motion->clip = time_reversed(motion->clip);
+  std::reverse(motion->contacts.begin(), motion->contacts.end());
 }
 
 Status check_hip_source(const PreparedMotion& motion, const PreparedMotion& hip_from) {
@@ -139,6 +158,15 @@ const StylizerOptions& Stylizer::options() const { return impl_->options; }
 
 namespace {
 
+// The hip velocity whose path a job asks for, cut by the content's windows: the content's at
+// trajectory 0, the trajectory clip's (window k taking window k mod W) at 1, mixed between.
+torch::Tensor requested_hip(const Stylizer::Impl& impl, const TransferJob& job) {
+  const torch::Tensor own = impl.hip_windows(*job.content);
+  if (job.factors.trajectory == 0 || !job.trajectory_motion) return own;
+  const torch::Tensor other = cyclic_rows(impl.hip_windows(*job.trajectory_motion), own.size(0));
+  return torch::lerp(own, other, job.factors.trajectory).contiguous();
+}
+
 // The transfer network's decode of many jobs' windows as shared batches, then the manifold.
 std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const std::vector<TransferJob>& jobs) {
   std::vector<torch::Tensor> style, timing, trajectory, replaced_hip;
@@ -167,7 +195,12 @@ std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const
   for (const TransferJob& job : jobs) {
     const int64_t n = job.content->plan.count();
     torch::Tensor h = hip.slice(0, row, row + n);
-    if (job.hip_from) h.copy_(impl.hip_windows(*job.hip_from, job.content->plan));
+    if (job.hip_from) {
+      h.copy_(impl.hip_windows(*job.hip_from, job.content->plan));
+    } else if (impl.options.keep_path) {
+      keep_requested_path(h.data_ptr<float>(), requested_hip(impl, job).data_ptr<float>(), static_cast<int>(n),
+                          static_cast<int>(window));
+    }
     h.slice(2, 0, 3).mul_(job.speed_scale);
     row += n;
   }
@@ -190,6 +223,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
   struct Prepared {
     std::shared_ptr<const PreparedMotion> content, style, trajectory, hip_from;
     const NamedStyle* named = nullptr;
+    bool reversed = false;  // The content was restyled played backwards.
   };
   std::vector<Result<StylizedMotion>> results(requests.size(), Status::Error(ErrorCode::kInternal, "", "not run"));
   std::vector<Prepared> prepared(requests.size());
@@ -212,6 +246,11 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
       continue;
     }
     if (!take(r.content, "content", &p.content)) continue;
+    if (impl_->options.reverse_backward_motion && r.factors.trajectory == 0 && !r.hip_from &&
+        walks_backward(*p.content)) {
+      if (!take({time_reversed(r.content.clip), r.content.names}, "content", &p.content)) continue;
+      p.reversed = true;
+    }
     if (r.style.clip) {
       if (!take(*r.style.clip, "style", &p.style)) continue;
     } else {
@@ -255,12 +294,16 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
     const Prepared& p = prepared[i];
     const WindowCodes* target = p.named ? &p.named->codes : &codes[index.at(p.style.get())];
     const WindowCodes* trajectory = p.trajectory ? &codes[index.at(p.trajectory.get())] : target;
+    const PreparedMotion* trajectory_motion =
+        p.trajectory ? p.trajectory.get() : (p.named ? p.named->motion.get() : p.style.get());
     jobs.push_back({p.content.get(), &codes[index.at(p.content.get())], target->mean_style(), target, trajectory,
-                    p.hip_from.get(), requests[i].factors, requests[i].speed_scale});
+                    trajectory_motion, p.hip_from.get(), requests[i].factors, requests[i].speed_scale});
   }
   const std::vector<GeneratedMotion> generated = run_transfer_jobs(*impl_, jobs);
   for (size_t k = 0; k < runnable.size(); ++k) {
-    results[runnable[k]] = impl_->finish(*prepared[runnable[k]].content, generated[k]);
+    const Prepared& p = prepared[runnable[k]];
+    results[runnable[k]] = impl_->finish(*p.content, generated[k]);
+    if (p.reversed && results[runnable[k]].ok()) reverse_in_time(&results[runnable[k]].value());
   }
   return results;
 }
@@ -299,8 +342,9 @@ Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateReque
   const WindowCodes& target_codes = target ? codes[1] : named->codes;
   std::vector<TransferJob> jobs;
   for (const StyleFactors& f : request.steps) {
+    const PreparedMotion* target_motion = target ? target.get() : named->motion.get();
     jobs.push_back({content.value().get(), &codes[0], target_codes.mean_style(), &target_codes, &target_codes,
-                    nullptr, f, request.speed_scale});
+                    target_motion, nullptr, f, request.speed_scale});
   }
   std::vector<StylizedMotion> out;
   for (const GeneratedMotion& g : run_transfer_jobs(*impl_, jobs)) {

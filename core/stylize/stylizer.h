@@ -118,6 +118,13 @@ struct StylizerOptions {
   // Pin the feet of every generated motion where f_delta of its hip velocity says they touch
   // (core/stylize/foot_lock.h); off gives the manifold's decoded feet as they are.
   bool lock_feet = true;
+  // Keep the requested path (the content's at trajectory 0) whatever the transfer network
+  // predicts, by correcting the slow part of its hip velocity (core/stylize/path_correction.h).
+  bool keep_path = true;
+  // The networks have seen forward locomotion only: a content clip that walks backwards (at
+  // trajectory 0, its hips not replaced) is restyled played forwards, and its answer played
+  // backwards again.
+  bool reverse_backward_motion = true;
 };
 
 class Stylizer {

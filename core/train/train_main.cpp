@@ -21,8 +21,9 @@ const char* kUsage =
     "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
-    "                         [--style-weight F] [--posture-weight F] [--foot-weight F] [--init FILE]\n"
-    "                         [--checkpoint-every N] [--log-every N] [--autocast-bf16]\n"
+    "                         [--style-weight F] [--posture-weight F] [--foot-weight F]\n"
+    "                         [--timing-weight F] [--init FILE] [--checkpoint-every N]\n"
+    "                         [--log-every N] [--autocast-bf16]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content. Writes the binary feature cache.\n"
     "  MODEL: contact_net | style_classifier | manifold | transfer_net (last: it needs the\n"
@@ -33,9 +34,11 @@ const char* kUsage =
     "    --style-weight: the transfer net's L_style weight (default 0, as in the paper);\n"
     "    --posture-weight: its supervised posture loss against the real clip of the content in\n"
     "    the target style (default 0); --foot-weight: its planted-foot loss, feet still where\n"
-    "    f_delta(H) says they touch (default 0). --init: a model file to start from (fine-tuning) when\n"
-    "    there is no checkpoint to resume; steps count from 0. --checkpoint-every: steps\n"
-    "    between checkpoints with optimiser state (default 500). --autocast-bf16: run the\n"
+    "    f_delta(H) says they touch (default 0); --timing-weight: L_ctt's weight, f_delta(H)\n"
+    "    against the timing source's contacts (default 0.5, the paper's). --init: a model\n"
+    "    file to start from (fine-tuning) when there is no checkpoint to resume; steps count\n"
+    "    from 0. --checkpoint-every: steps between checkpoints with optimiser state (default\n"
+    "    500). --autocast-bf16: run the\n"
     "    forward passes under CPU autocast to bfloat16 (measure first; fp32 is the default).\n"
     "  report --models DIR --cache FILE [--samples N]: the model card's figures on the\n"
     "    validation split, as JSON.\n";
@@ -120,6 +123,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
     else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
     else if (a == "--foot-weight" && has_value) transfer_weights.foot = std::stod(args[++i]);
+    else if (a == "--timing-weight" && has_value) transfer_weights.timing = std::stod(args[++i]);
     else if (a == "--init" && has_value) options.init_weights = args[++i];
     else if (a == "--checkpoint-every" && has_value) options.checkpoint_every = std::stoi(args[++i]);
     else if (a == "--log-every" && has_value) options.log_every = std::stoi(args[++i]);

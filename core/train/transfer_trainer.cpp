@@ -36,6 +36,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["style_weight"] = weights_.style;
     j["posture_weight"] = weights_.posture;
     j["foot_weight"] = weights_.foot;
+    j["timing_weight"] = weights_.timing;
     return j.dump();
   }
 
@@ -67,7 +68,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     if (!timing_from_style) tj = tj + (out.hip - c.hip).pow(2).mean();
     // Contact timing through the frozen f_delta.
     const torch::Tensor ctt = (contact_probability(out.hip) - contact_probability(timing_source.hip)).pow(2).mean();
-    torch::Tensor total = rec + 0.5 * cyc + 0.5 * tj + 0.5 * ctt;
+    torch::Tensor total = rec + 0.5 * cyc + 0.5 * tj + weights_.timing * ctt;
     Losses losses{{"rec", rec.item<double>()}, {"cyc", cyc.item<double>()}, {"tj", tj.item<double>()},
                   {"ctt", ctt.item<double>()}};
     {

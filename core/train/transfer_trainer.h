@@ -12,6 +12,8 @@
 namespace motionstyle {
 
 struct TransferLossWeights {
+  // L_ctt's weight: f_delta(H) against f_delta of the timing source's h (the paper's 0.5).
+  double timing = 0.5;
   // > 0 adds the paper's L_style (Eq. 4) with this weight; the paper's tables leave it out.
   double style = 0.0;
   // > 0 adds the supervised posture loss: the output of (content c in style s1, style clip of

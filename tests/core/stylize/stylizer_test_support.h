@@ -59,10 +59,4 @@ inline double mean_pose_distance(const Clip& a, const Clip& b) {
   return sum / (static_cast<double>(frames) * pa.joints);
 }
 
-inline double path_length(const RootTrajectory& root) {
-  double sum = 0;
-  for (int f = 1; f < root.frames(); ++f) sum += length(root.positions[f] - root.positions[f - 1]);
-  return sum;
-}
-
 }  // namespace motionstyle::testing

@@ -8,6 +8,8 @@ namespace {
 
 constexpr const char* kWalk = "dataset-2_walk_normal_001";
 constexpr const char* kElderly = "dataset-2_walk_elderly_002";
+constexpr const char* kWave = "dataset-2_wave-both-hands_feminine_005";
+constexpr const char* kTurn = "dataset-2_walk-turn-left_exhausted_004";
 
 bool all_finite(const Clip& clip) {
   return std::all_of(clip.values.begin(), clip.values.end(), [](double v) { return std::isfinite(v); });
@@ -137,6 +139,44 @@ TEST(Transfer, LongClipsHaveNoSeamsAtWindowBoundaries) {
     boundary = std::max({boundary, jumps[plan.start(k)], jumps[plan.start(k - 1) + plan.window() - 1]});
   }
   EXPECT_LE(boundary, own_p99);
+}
+
+// Motions the data lacks or the network bends: the path asked for (the content's, at
+// trajectory 0) must hold all the same (issue 12's goals: within 5% of the distance, 10 cm in
+// place).
+TEST(Transfer, ABackwardWalkWalksBackwardOnItsOwnPathAndSteps) {
+  const Clip backward = time_reversed(load_sample(kWalk));
+  TransferRequest request{{backward, {}}, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {1, 0, 0}, 1.0};
+  auto result = bundled_stylizer().transfer(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  const ClipAnalysis in = analysed(backward), out = analysed(result.value().clip);
+  EXPECT_LT(trajectory_error(out.root, in.root).xz_cm, 0.05 * path_length(in.root));
+  EXPECT_GT(path_length(out.root), 0.9 * path_length(in.root));
+  const ContactChangeCounts counts = count_contact_changes(out.contacts, in.contacts);
+  EXPECT_GE(counts.precision(), 0.8);
+  EXPECT_GE(counts.recall(), 0.8);
+  EXPECT_GT(mean_pose_distance(result.value().clip, backward), 0.5);  // Restyled, not copied.
+}
+
+TEST(Transfer, AMotionOnTheSpotStaysOnTheSpot) {
+  const MotionInput content = sample_input(kWave);
+  TransferRequest request{content, {std::nullopt, "masculine"}, std::nullopt, std::nullopt, {1, 0, 0}, 1.0};
+  auto result = bundled_stylizer().transfer(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  const ClipAnalysis in = analysed(content.clip), out = analysed(result.value().clip);
+  ASSERT_LT(path_length(in.root), 50.0);
+  EXPECT_LT(trajectory_error(out.root, in.root).xz_cm, 10.0);
+}
+
+TEST(Transfer, ATurnTurnsAsFarAsTheContent) {
+  const MotionInput content = sample_input(kTurn);
+  TransferRequest request{content, {std::nullopt, "youthful"}, std::nullopt, std::nullopt, {1, 0, 0}, 1.0};
+  auto result = bundled_stylizer().transfer(request);
+  ASSERT_TRUE(result.ok()) << result.message();
+  const ClipAnalysis in = analysed(content.clip), out = analysed(result.value().clip);
+  ASSERT_GT(heading_change(in.root), 1.0);
+  EXPECT_NEAR(heading_change(out.root), heading_change(in.root), 0.1);
+  EXPECT_LT(trajectory_error(out.root, in.root).xz_cm, 0.05 * path_length(in.root));
 }
 
 }  // namespace
