@@ -91,6 +91,7 @@ motionstyle_warnings(motionstyle_stylize)
 add_library(motionstyle_evaluation
   evaluation/adain_baseline.cpp
   evaluation/evaluation.cpp
+  evaluation/posture_classifier.cpp
 )
 target_link_libraries(motionstyle_evaluation PUBLIC motionstyle_stylize)
 target_precompile_headers(motionstyle_evaluation PRIVATE nn/torch_pch.h)

@@ -53,11 +53,12 @@ gtest_discover_tests(motionstyle_nn_tests DISCOVERY_TIMEOUT 120)
 
 # Tests of the engine on the bundled model. No libtorch headers here: only the engine's own.
 add_executable(motionstyle_stylize_tests
+  core/evaluation/posture_classifier_test.cpp
   core/stylize/editing_test.cpp
   core/stylize/path_correction_test.cpp
   core/stylize/transfer_test.cpp
 )
-target_link_libraries(motionstyle_stylize_tests PRIVATE motionstyle_stylize GTest::gtest GTest::gtest_main)
+target_link_libraries(motionstyle_stylize_tests PRIVATE motionstyle_evaluation GTest::gtest GTest::gtest_main)
 target_include_directories(motionstyle_stylize_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motionstyle_stylize_tests PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 motionstyle_warnings(motionstyle_stylize_tests)

@@ -1,5 +1,6 @@
 #include "core/evaluation/evaluation.h"
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "core/metrics/trajectory_error.h"
 #include "core/motion/bvh.h"
 #include "core/evaluation/adain_baseline.h"
+#include "core/evaluation/posture_classifier.h"
 
 namespace motionstyle {
 namespace {
@@ -58,8 +60,9 @@ RootTrajectory midpoint(const RootTrajectory& a, const RootTrajectory& b) {
 
 class Table {
  public:
-  Table(const Stylizer& stylizer, const std::map<std::string, GaussianFit>* training_velocities)
-      : stylizer_(stylizer), training_(training_velocities) {}
+  Table(const Stylizer& stylizer, const std::map<std::string, GaussianFit>* training_velocities,
+        const PostureClassifier* posture)
+      : stylizer_(stylizer), training_(training_velocities), posture_(posture) {}
 
   int kind_row(const std::string& kind, const std::string& method) {
     const int r = row(kind, method);
@@ -116,7 +119,16 @@ class Table {
     auto [it, inserted] = velocities_[index].try_emplace(expect.style, joint_velocity_dimension());
     add_joint_velocities(m.features.values.data(), m.features.frames, &it->second);
     auto style = stylizer_.classify_style({output, {}});
-    if (style.ok() && style.value().predicted == expect.style) r.style_accuracy += 1;
+    const bool recognised = style.ok() && style.value().predicted == expect.style;
+    const int posture_verdict = posture_->classify(m.features);
+    const auto& labels = stylizer_.style_labels();
+    const bool posture_recognised = posture_verdict >= 0 && labels[posture_verdict] == expect.style;
+    r.style_accuracy += recognised;
+    r.posture_accuracy += posture_recognised;
+    std::array<double, 3>& per_style = r.by_style[expect.style];
+    per_style[0] += 1;
+    per_style[1] += recognised;
+    per_style[2] += posture_recognised;
     r.samples += 1;
   }
 
@@ -128,6 +140,11 @@ class Table {
       r.xz_cm /= n;
       r.angle /= n;
       r.style_accuracy /= n;
+      r.posture_accuracy /= n;
+      for (auto& [style, counts] : r.by_style) {
+        counts[1] /= counts[0];
+        counts[2] /= counts[0];
+      }
       r.foot_skating /= n;
       r.path_error_percent /= std::max(1L, r.path_samples);
       r.planted_drift_cm /= std::max(1L, r.drift_samples);
@@ -150,6 +167,7 @@ class Table {
  private:
   const Stylizer& stylizer_;
   const std::map<std::string, GaussianFit>* training_;
+  const PostureClassifier* posture_;
   std::vector<EvaluationRow> rows_;
   std::vector<ContactChangeCounts> counts_;
   std::vector<std::map<std::string, GaussianFit>> velocities_;
@@ -167,9 +185,12 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
                                   const EvaluationOptions& options,
                                   const std::function<void(int, int)>& progress) {
   const auto started = std::chrono::steady_clock::now();
-  // Training clips: the FMD reference, per style.
+  // Training clips: the FMD reference per style, and the posture classifier's examples.
   std::map<std::string, GaussianFit> training;
   std::vector<EvalClip> validation;
+  std::vector<std::vector<float>> posture_samples;
+  std::vector<int> posture_labels;
+  const std::vector<std::string>& labels = stylizer.style_labels();
   for (const ClipEntry& entry : index.clips) {
     auto clip = read_bvh_file(entry.path);
     if (!clip.ok()) return Status::Error(entry.path + ": " + clip.message());
@@ -183,8 +204,16 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     } else {
       auto [it, inserted] = training.try_emplace(entry.style, joint_velocity_dimension());
       add_joint_velocities(analysis.value().features.values.data(), analysis.value().features.frames, &it->second);
+      const auto label = std::find(labels.begin(), labels.end(), entry.style);
+      if (label == labels.end()) continue;
+      for (auto& w : posture_statistics(analysis.value().features)) {
+        posture_samples.push_back(std::move(w));
+        posture_labels.push_back(static_cast<int>(label - labels.begin()));
+      }
     }
   }
+  const PostureClassifier posture =
+      PostureClassifier::Train(posture_samples, posture_labels, static_cast<int>(labels.size()));
   if (validation.size() < 2) return Status::Error("fewer than two validation clips of the required length");
 
   // Pairs: each validation clip as content, styled by the next one (in a shuffled order) of
@@ -205,7 +234,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   }
   if (options.limit > 0 && static_cast<int>(pairs.size()) > options.limit) pairs.resize(options.limit);
 
-  Table table(stylizer, &training);
+  Table table(stylizer, &training, &posture);
   // Rows in the order of the table.
   const int style1 = table.row("Style 1.0", kOurs);
   const int style1_content = table.row("Style 1.0", kContent);
@@ -331,6 +360,15 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   }
 
   EvaluationReport report;
+  for (const EvalClip& c : validation) {
+    auto verdict = stylizer.classify_style({c.clip, {}});
+    report.real_accuracy += verdict.ok() && verdict.value().predicted == c.style;
+    const int p = posture.classify(c.analysis.features);
+    report.real_posture_accuracy += p >= 0 && labels[p] == c.style;
+  }
+  report.real_clips = static_cast<int>(validation.size());
+  report.real_accuracy /= std::max<size_t>(1, validation.size());
+  report.real_posture_accuracy /= std::max<size_t>(1, validation.size());
   report.rows = table.finish();
   report.pairs = static_cast<int>(pairs.size());
   report.data_foot_skating = data_skating / std::max<size_t>(1, pairs.size());
@@ -341,8 +379,8 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
 std::string EvaluationReport::markdown() const {
   std::ostringstream out;
   out.setf(std::ios::fixed);
-  out << "| Experiment | Method | XZ (cm) | Angle (rad) | FMD | SA | Ct P | Ct R | Fv |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
+  out << "| Experiment | Method | XZ (cm) | Angle (rad) | FMD | SA | SA (posture) | Ct P | Ct R | Fv |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const EvaluationRow& r : rows) {
     if (r.by_kind) continue;
     const char* star = r.contacts_from_hip ? "*" : "";
@@ -353,13 +391,28 @@ std::string EvaluationReport::markdown() const {
     out.precision(1);
     out << r.fmd << " | ";
     out.precision(3);
-    out << r.style_accuracy << " | " << r.contact_precision << star << " | " << r.contact_recall << star << " | ";
+    out << r.style_accuracy << " | " << r.posture_accuracy << " | " << r.contact_precision << star << " | "
+        << r.contact_recall << star << " | ";
     out.precision(2);
     out << r.foot_skating << " |\n";
   }
   out.precision(2);
   out << "\nFv of the data (the content clips themselves): " << data_foot_skating << ". " << pairs
       << " pairs; " << std::lround(seconds_taken) << " s.\n";
+  out.precision(3);
+  out << "\nThe judges on the " << real_clips << " real validation clips (cut as the contents): the bundled"
+         " classifier names their style " << real_accuracy << " of the time, the posture-only classifier "
+      << real_posture_accuracy << ".\n";
+  for (const EvaluationRow& r : rows) {
+    if (r.experiment != "Style 1.0" || r.method != "Ours") continue;
+    out << "\nStyle 1.0, Ours, by target style: SA by the bundled classifier / by the posture classifier.\n\n|";
+    for (const auto& [style, counts] : r.by_style) out << " " << style << " |";
+    out << "\n|";
+    for (size_t i = 0; i < r.by_style.size(); ++i) out << "---|";
+    out << "\n|";
+    for (const auto& [style, counts] : r.by_style) out << " " << counts[1] << " / " << counts[2] << " |";
+    out << "\n";
+  }
   out << "\nThe style experiment (style 1.0) by kind of content motion. Path error: XZ over the length"
          " of the requested path (paths of " << kMinimumPathForPercent << " cm or more). Drift: how far a"
          " foot planted in the requested contacts moves on the ground during the stance.\n\n"

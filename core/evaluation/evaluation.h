@@ -3,7 +3,9 @@
 // the baselines' output, next to baselines measured in the same run.
 #pragma once
 
+#include <array>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,9 @@ struct EvaluationRow {
   bool by_kind = false;            // A row of the second table: the style experiment by kind of motion.
   double xz_cm = 0, angle = 0, fmd = 0, style_accuracy = 0, contact_precision = 0, contact_recall = 0,
          foot_skating = 0;
+  double posture_accuracy = 0;  // SA by the posture-only classifier (posture_classifier.h).
+  // Per target style: {outputs, SA by the bundled classifier, SA by the posture classifier}.
+  std::map<std::string, std::array<double, 3>> by_style;
   // XZ over the length of the requested path, in %, for requested paths of at least
   // kMinimumPathForPercent cm; and planted_foot_drift against the requested contacts.
   double path_error_percent = 0, planted_drift_cm = 0;
@@ -43,6 +48,9 @@ struct EvaluationRow {
 struct EvaluationReport {
   std::vector<EvaluationRow> rows;
   double data_foot_skating = 0;  // Of the content clips themselves.
+  // How often each judge names the style of the real validation clips (cut as the contents).
+  double real_accuracy = 0, real_posture_accuracy = 0;
+  int real_clips = 0;
   int pairs = 0;
   double seconds_taken = 0;
   std::string markdown() const;

@@ -38,5 +38,31 @@ TEST(FootSkating, RealWalkSkatesLittleAndASlidingCopySkatesMore) {
   EXPECT_GT(foot_skating(sliding), real + 0.5);
 }
 
+TEST(FootSkating, PlantedFootDriftIsTheFarthestTheLessMovingJointGoes) {
+  // One skeleton-free pose set: joints 0 and 1 the left ankle and toe, 2 and 3 the right.
+  GlobalPoses poses;
+  poses.frames = 8;
+  poses.joints = 4;
+  for (int f = 0; f < poses.frames; ++f) {
+    poses.positions.push_back({0.5 * f, 0, 0});  // Left ankle slides 0.5 cm a frame...
+    poses.positions.push_back({0, 0, 10});       // ...its toe stays.
+    poses.positions.push_back({30, 0, 0.3 * f}); // Right: both slide, the toe more.
+    poses.positions.push_back({30, 0, 10 + 0.6 * f});
+  }
+  poses.rotations.assign(poses.positions.size(), Quat());
+  BodyJoints body;
+  body.ankle_left = 0;
+  body.toe_left = 1;
+  body.ankle_right = 2;
+  body.toe_right = 3;
+  ContactLabels planted(8, {1, 0});
+  EXPECT_NEAR(planted_foot_drift(poses, body, planted), 0.0, 1e-12);  // The left toe holds.
+  planted.assign(8, {0, 1});
+  EXPECT_NEAR(planted_foot_drift(poses, body, planted), 0.3 * 7, 1e-12);
+  planted.assign(8, {0, 0});
+  for (int f = 0; f < kMinimumStanceFrames - 1; ++f) planted[f] = {0, 1};  // Too short a stance.
+  EXPECT_EQ(planted_foot_drift(poses, body, planted), -1.0);
+}
+
 }  // namespace
 }  // namespace motionstyle

@@ -49,5 +49,14 @@ TEST(TrajectoryError, ARealClipsIntegratedHipVelocityIsItsOwnPath) {
   EXPECT_GT(trajectory_error(other.root, a.root).xz_cm, 50.0);
 }
 
+TEST(TrajectoryError, PathLengthAndHeadingChange) {
+  EXPECT_NEAR(path_length(straight(11, 2.0, 0.0)), 20.0, 1e-12);
+  // A U-turn through the wrap at pi, with a gait's sway on the way: pi net.
+  RootTrajectory turn = straight(41, 0.0, 0.0);
+  for (int f = 0; f < turn.frames(); ++f) turn.yaw[f] = wrap_angle(M_PI * f / 40.0 + 0.1 * std::sin(f * 1.3) * (f < 40));
+  EXPECT_NEAR(heading_change(turn), M_PI, 1e-9);
+  EXPECT_EQ(heading_change(straight(5, 1.0, 2.0)), 0.0);
+}
+
 }  // namespace
 }  // namespace motionstyle
