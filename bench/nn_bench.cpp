@@ -1,10 +1,12 @@
 // Network speed on this CPU: forward time per window of each model at batch 1, 8 and 32, its
 // FLOPs per window (counted from the layer shapes), and the GFLOP/s that reaches, next to a
-// large matrix multiply measured in the same run (the roofline). Run: scripts/bench.sh
+// large matrix multiply measured in the same run (the roofline); each in fp32 (bf16:0) and
+// under bf16 autocast (bf16:1, core/nn/precision.h). Run: scripts/bench.sh
 #include <benchmark/benchmark.h>
 
 #include "core/nn/contact_net.h"
 #include "core/nn/manifold.h"
+#include "core/nn/precision.h"
 #include "core/nn/style_classifier.h"
 #include "core/nn/threads.h"
 #include "core/nn/transfer_net.h"
@@ -81,20 +83,32 @@ void BM_MatMul1024(benchmark::State& state) {
 }
 BENCHMARK(BM_MatMul1024)->Unit(benchmark::kMillisecond);
 
+// The same product in bfloat16 (oneDNN): what the bf16 path can reach on this CPU.
+void BM_MatMul1024Bf16(benchmark::State& state) {
+  setup();
+  torch::InferenceMode guard;
+  const torch::Tensor a = torch::randn({1024, 1024}).to(torch::kBFloat16), b = torch::randn({1024, 1024}).to(torch::kBFloat16);
+  for (auto _ : state) benchmark::DoNotOptimize(torch::mm(a, b));
+  state.counters["GFLOP/s"] = benchmark::Counter(state.iterations() * 2.0 * 1024 * 1024 * 1024 / 1e9, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MatMul1024Bf16)->Unit(benchmark::kMillisecond);
+
 void BM_ContactNet(benchmark::State& state) {
   setup();
   torch::InferenceMode guard;
+  const ScopedBf16Autocast precision(state.range(1) == 1);
   ContactNet net;
   net->eval();
   const torch::Tensor hip = torch::randn({state.range(0), kFrames, 4});
   for (auto _ : state) benchmark::DoNotOptimize(net->forward(hip));
   report(state, contact_net_flops(net->options()));
 }
-BENCHMARK(BM_ContactNet)->Arg(1)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContactNet)->ArgsProduct({{1, 8, 16, 32}, {0, 1}})->ArgNames({"batch", "bf16"})->Unit(benchmark::kMillisecond);
 
 void BM_ManifoldDecode(benchmark::State& state) {
   setup();
   torch::InferenceMode guard;
+  const ScopedBf16Autocast precision(state.range(1) == 1);
   Manifold net;
   net->eval();
   const torch::Tensor hip = torch::randn({state.range(0), kFrames, 4});
@@ -102,11 +116,12 @@ void BM_ManifoldDecode(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(net->decode(hip, z));
   report(state, manifold_decode_flops(net->options()));
 }
-BENCHMARK(BM_ManifoldDecode)->Arg(1)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ManifoldDecode)->ArgsProduct({{1, 8, 16, 32}, {0, 1}})->ArgNames({"batch", "bf16"})->Unit(benchmark::kMillisecond);
 
 void BM_ManifoldEncode(benchmark::State& state) {
   setup();
   torch::InferenceMode guard;
+  const ScopedBf16Autocast precision(state.range(1) == 1);
   Manifold net;
   net->eval();
   const torch::Tensor x = torch::randn({state.range(0), kFrames, 252});
@@ -114,22 +129,24 @@ void BM_ManifoldEncode(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(net->encode(x, hip).mean);
   report(state, manifold_encode_flops(net->options()));
 }
-BENCHMARK(BM_ManifoldEncode)->Arg(1)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ManifoldEncode)->ArgsProduct({{1, 8, 16, 32}, {0, 1}})->ArgNames({"batch", "bf16"})->Unit(benchmark::kMillisecond);
 
 void BM_StyleClassifier(benchmark::State& state) {
   setup();
   torch::InferenceMode guard;
+  const ScopedBf16Autocast precision(state.range(1) == 1);
   StyleClassifier net;
   net->eval();
   const torch::Tensor x = torch::randn({state.range(0), kFrames, 252});
   for (auto _ : state) benchmark::DoNotOptimize(net->forward(x));
   report(state, classifier_flops(net->options()));
 }
-BENCHMARK(BM_StyleClassifier)->Arg(1)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StyleClassifier)->ArgsProduct({{1, 8, 16, 32}, {0, 1}})->ArgNames({"batch", "bf16"})->Unit(benchmark::kMillisecond);
 
 void BM_TransferNet(benchmark::State& state) {
   setup();
   torch::InferenceMode guard;
+  const ScopedBf16Autocast precision(state.range(1) == 1);
   TransferNet net;
   net->eval();
   const torch::Tensor x = torch::randn({state.range(0), kFrames, 252});
@@ -141,7 +158,7 @@ void BM_TransferNet(benchmark::State& state) {
   }
   report(state, transfer_flops(net->options()));
 }
-BENCHMARK(BM_TransferNet)->Arg(1)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TransferNet)->ArgsProduct({{1, 8, 16, 32}, {0, 1}})->ArgNames({"batch", "bf16"})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace motionstyle::nn

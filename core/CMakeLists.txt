@@ -48,6 +48,7 @@ add_library(motionstyle_core
   nn/manifold.cpp
   nn/model_bundle.cpp
   nn/model_options.cpp
+  nn/precision.cpp
   nn/style_classifier.cpp
   nn/threads.cpp
   nn/transfer_net.cpp

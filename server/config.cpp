@@ -17,7 +17,7 @@ const char* kServerUsage =
     "                          [--max-body-mb N] [--request-timeout-ms MS] [--api-key-file FILE]\n"
     "                          [--http-threads N] [--header-timeout-ms MS] [--body-timeout-ms MS]\n"
     "                          [--max-connections N] [--cors-origins ORIGIN[,ORIGIN...] | '*']\n"
-    "                          [--web-dir web/dist]\n"
+    "                          [--web-dir web/dist] [--precision fp32|bf16|auto]\n"
     "  Every flag can also be set as an environment variable: --max-batch is MOTIONSTYLE_MAX_BATCH.\n"
     "  MOTIONSTYLE_API_KEYS may hold comma-separated keys; --api-key-file one key per line.\n"
     "  Defaults: workers = cores, threads = 1 per worker, max-batch 16 windows, max-delay-ms 5,\n"
@@ -27,7 +27,10 @@ const char* kServerUsage =
     "  body; then 408), max-connections 4096 (open at once; beyond, 503). cors-origins: the\n"
     "  browser origins (scheme://host[:port]) whose pages may call the API, or '*'; default none:\n"
     "  a request with another Origin than the server's own gets 403. web-dir: the built page\n"
-    "  served at GET / (scripts/setup.sh builds it); where it is absent, the API alone.\n";
+    "  served at GET / (scripts/setup.sh builds it); where it is absent, the API alone.\n"
+    "  precision: the networks' arithmetic, default fp32; bf16 runs batches of 4+ windows under\n"
+    "  bfloat16 autocast (faster where the CPU has AVX512-BF16 or AMX; answers move by ~1 mm on\n"
+    "  average, bench/RESULTS.md); auto takes bf16 where the CPU has it natively.\n";
 
 namespace {
 
@@ -68,7 +71,8 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
   const std::vector<std::string> flags = {"--host", "--port", "--models", "--workers", "--threads", "--max-batch",
                                           "--max-delay-ms", "--max-queue", "--max-body-mb", "--request-timeout-ms",
                                           "--api-key-file", "--http-threads", "--header-timeout-ms",
-                                          "--body-timeout-ms", "--max-connections", "--cors-origins", "--web-dir"};
+                                          "--body-timeout-ms", "--max-connections", "--cors-origins", "--web-dir",
+                                          "--precision"};
   for (const std::string& flag : flags) {
     if (const char* v = std::getenv(environment_name(flag).c_str())) values[flag] = v;
   }
@@ -111,6 +115,11 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
   if (values.count("--host")) c.host = values["--host"];
   if (values.count("--models")) c.models = values["--models"];
   if (values.count("--web-dir")) c.web_dir = values["--web-dir"];
+  if (values.count("--precision")) {
+    auto precision = nn::parse_precision(values["--precision"]);
+    if (!precision.ok()) return Status::Error("--precision: " + precision.message());
+    c.precision = precision.value();
+  }
   if (const char* keys = std::getenv("MOTIONSTYLE_API_KEYS")) c.service.api_keys = split_keys(keys, ',');
   if (values.count("--api-key-file")) {
     c.api_key_file = values["--api-key-file"];

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/motion/status.h"
+#include "core/nn/precision.h"
 #include "server/batcher.h"
 #include "server/service.h"
 
@@ -16,6 +17,8 @@ struct ServerConfig {
   int port = 8080;  // 0: any free port (printed on start).
   std::string models = "models/default";
   int intra_op_threads = 1;  // Per worker: workers x threads should fit the cores.
+  // The networks' arithmetic; auto takes bf16 where the CPU multiplies it natively.
+  nn::Precision precision = nn::Precision::kFp32;
   std::string api_key_file;
   std::string web_dir = "web/dist";  // The page at GET /, when it is built there.
   BatcherOptions batcher;

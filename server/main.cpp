@@ -53,7 +53,10 @@ int main(int argc, char** argv) {
   spdlog::set_pattern(R"({"time":"%Y-%m-%dT%H:%M:%S.%fZ","level":"%l",%v})", spdlog::pattern_time_type::utc);
   nn::configure_threads(c.intra_op_threads);
 
-  auto stylizer = Stylizer::Load(c.models, {c.batcher.max_batch, 20});
+  StylizerOptions engine;
+  engine.max_batch = c.batcher.max_batch;
+  engine.precision = c.precision;
+  auto stylizer = Stylizer::Load(c.models, engine);
   if (!stylizer.ok()) {
     spdlog::error("\"message\":\"{}\"", stylizer.message());
     std::cerr << "motionstyle-server: " << stylizer.message() << "\n";
@@ -91,8 +94,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cout << "listening on http://" << c.host << ":" << port << " (" << c.batcher.workers << " workers x "
-            << c.intra_op_threads << " threads, max batch " << c.batcher.max_batch << " windows)" << std::endl;
-  spdlog::info("\"message\":\"ready\",\"port\":{}", port);
+            << c.intra_op_threads << " threads, max batch " << c.batcher.max_batch << " windows, "
+            << nn::precision_name(stylizer.value()->options().precision) << ")" << std::endl;
+  spdlog::info("\"message\":\"ready\",\"port\":{},\"precision\":\"{}\"", port,
+               nn::precision_name(stylizer.value()->options().precision));
   while (!stop_requested) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   // Drain: no new connections; every request whose bytes have arrived is answered.
   service.set_ready(false);

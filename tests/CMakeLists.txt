@@ -40,6 +40,7 @@ add_executable(motionstyle_nn_tests
   core/nn/bundled_models_test.cpp
   core/nn/checkpoint_test.cpp
   core/nn/model_bundle_test.cpp
+  core/nn/precision_test.cpp
   core/train/posture_loss_test.cpp
   core/train/training_test.cpp
   core/train/transfer_training_test.cpp

@@ -13,7 +13,7 @@ namespace {
 const char* kUsage =
     "usage: motionstyle-eval --data PATH [--models DIR] [--seconds S] [--limit N] [--seed N]\n"
     "                        [--threads N] [--out FILE] [--no-foot-lock]\n"
-    "                        [--no-path-correction] [--no-reversal]\n"
+    "                        [--no-path-correction] [--no-reversal] [--precision P]\n"
     "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
     "  validation clip of at least S seconds (default 3) is cut to S seconds and restyled by\n"
     "  another validation clip of another style; FMD is against the training clips of the\n"
@@ -21,7 +21,8 @@ const char* kUsage =
     "  manifold's decoded feet as they are (StylizerOptions::lock_feet off).\n"
     "  --no-path-correction: the transfer network's hip velocity as predicted\n"
     "  (StylizerOptions::keep_path off). --no-reversal: backward walks restyled as they are\n"
-    "  (StylizerOptions::reverse_backward_motion off).\n";
+    "  (StylizerOptions::reverse_backward_motion off). --precision: auto, fp32 (default) or\n"
+    "  bf16, the networks' arithmetic (core/nn/precision.h).\n";
 
 }  // namespace
 
@@ -44,6 +45,14 @@ int main(int argc, char** argv) {
     else if (a == "--no-foot-lock") engine.lock_feet = false;
     else if (a == "--no-path-correction") engine.keep_path = false;
     else if (a == "--no-reversal") engine.reverse_backward_motion = false;
+    else if (a == "--precision" && has_value) {
+      auto p = nn::parse_precision(argv[++i]);
+      if (!p.ok()) {
+        std::cerr << "motionstyle-eval: " << p.message() << "\n";
+        return 2;
+      }
+      engine.precision = p.value();
+    }
     else {
       std::cerr << "motionstyle-eval: unexpected argument '" << a << "'\n" << kUsage;
       return 2;

@@ -94,6 +94,7 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
   impl->bundle = bundle.value();
   impl->options = options;
   impl->options.max_batch = std::max(1, options.max_batch);
+  impl->options.precision = nn::resolve_precision(options.precision);
   impl->scaling.features = &impl->bundle->feature_stats();
   impl->scaling.hip_scale = impl->bundle->hip_scale();
   // Gradients are never taken of the weights (contact editing differentiates with respect to

@@ -15,6 +15,7 @@
 #include "core/motion/contacts.h"
 #include "core/motion/skeleton.h"
 #include "core/motion/status.h"
+#include "core/nn/precision.h"
 
 namespace motionstyle {
 
@@ -125,6 +126,8 @@ struct StylizerOptions {
   // trajectory 0, its hips not replaced) is restyled played forwards, and its answer played
   // backwards again.
   bool reverse_backward_motion = true;
+  // The networks' arithmetic (core/nn/precision.h); Load turns kAuto into what the CPU has.
+  nn::Precision precision = nn::Precision::kFp32;
 };
 
 class Stylizer {

@@ -2,8 +2,14 @@
 
 #include <cmath>
 
+#include "core/nn/precision.h"
+
 namespace motionstyle {
 namespace {
+
+// Below this many windows a pass stays in fp32 even at bf16 precision: casting the weights
+// costs more than the faster products save (bench/RESULTS.md: at batch 1 bf16 ran 0.85x).
+constexpr int64_t kBf16MinBatch = 4;
 
 torch::Tensor windows_of(const WindowPlan& plan, const std::vector<float>& values, int dimension) {
   torch::Tensor out = torch::empty({plan.count(), plan.window(), dimension});
@@ -68,7 +74,11 @@ std::vector<torch::Tensor> Stylizer::Impl::in_batches(
     int64_t rows, const std::function<std::vector<torch::Tensor>(int64_t, int64_t)>& pass) const {
   std::vector<std::vector<torch::Tensor>> parts;
   for (int64_t begin = 0; begin < rows; begin += options.max_batch) {
-    parts.push_back(pass(begin, std::min(rows, begin + options.max_batch)));
+    const int64_t end = std::min(rows, begin + options.max_batch);
+    const nn::ScopedBf16Autocast autocast(options.precision == nn::Precision::kBf16 && end - begin >= kBf16MinBatch);
+    std::vector<torch::Tensor> outputs = pass(begin, end);
+    for (torch::Tensor& t : outputs) t = t.to(torch::kFloat32);  // Whatever the precision inside.
+    parts.push_back(std::move(outputs));
   }
   std::vector<torch::Tensor> out;
   if (parts.empty()) return out;

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <tuple>
 
-#include <ATen/autocast_mode.h>
 #include <nlohmann/json.hpp>
 
 #include "core/motion/features.h"
+#include "core/nn/precision.h"
 
 namespace motionstyle {
 namespace {
@@ -24,27 +24,6 @@ std::string duration_text(double seconds) {
   else std::snprintf(buffer, sizeof buffer, "%dm%02ds", s / 60, s % 60);
   return buffer;
 }
-
-// CPU autocast to bfloat16 for as long as it lives (a no-op when not enabled).
-class ScopedBf16Autocast {
- public:
-  explicit ScopedBf16Autocast(bool enabled) : enabled_(enabled) {
-    if (!enabled_) return;
-    at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
-    at::autocast::set_cpu_enabled(true);
-    at::autocast::increment_nesting();
-  }
-  ~ScopedBf16Autocast() {
-    if (!enabled_) return;
-    if (at::autocast::decrement_nesting() == 0) at::autocast::clear_cache();
-    at::autocast::set_cpu_enabled(false);
-  }
-  ScopedBf16Autocast(const ScopedBf16Autocast&) = delete;
-  ScopedBf16Autocast& operator=(const ScopedBf16Autocast&) = delete;
-
- private:
-  bool enabled_;
-};
 
 // Constant, then a linear decay over the last fifth of training.
 double scheduled_rate(double base, int64_t step, int64_t total) {
@@ -137,7 +116,7 @@ Result<std::string> run_training(ModelTrainer& trainer, const TrainingSet& data,
     torch::Tensor total;
     Losses losses;
     {
-      ScopedBf16Autocast autocast(options.autocast_bf16);
+      nn::ScopedBf16Autocast autocast(options.autocast_bf16);
       std::tie(total, losses) = trainer.loss(data, rng, options.batch, static_cast<double>(step) / options.steps);
     }
     optimizer.zero_grad();

@@ -179,5 +179,27 @@ TEST(Transfer, ATurnTurnsAsFarAsTheContent) {
   EXPECT_LT(trajectory_error(out.root, in.root).xz_cm, 0.05 * path_length(in.root));
 }
 
+// bf16 arithmetic (--precision bf16) must stay close to fp32. Measured on this model: mean
+// joint difference 0.4-1.1 mm; the largest 2-44 mm and 1-13 degrees where a contact decision
+// near its threshold flips (issue 15's 1 mm / 0.5 degree bound on every joint is not met, so
+// fp32 stays the default). A broken bf16 path (wrong casts, autocast left on) moves it by cm.
+TEST(Transfer, Bf16StaysWithinAFewMillimetresOfFp32OnAverage) {
+  StylizerOptions options;
+  options.precision = nn::Precision::kBf16;
+  auto bf16 = Stylizer::Load(source_path("models/default"), options);
+  ASSERT_TRUE(bf16.ok()) << bf16.message();
+  EXPECT_EQ(bf16.value()->options().precision, nn::Precision::kBf16);
+  for (const char* name : {kWalk, kWave, kTurn}) {
+    const MotionInput content = sample_input(name);
+    TransferRequest request{content, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {1, 0, 0}, 1.0};
+    auto reference = bundled_stylizer().transfer(request);
+    auto low = bf16.value()->transfer(request);
+    ASSERT_TRUE(reference.ok() && low.ok());
+    const double difference = mean_pose_distance(reference.value().clip, low.value().clip);
+    EXPECT_LT(difference, 0.25) << name;
+    EXPECT_GT(difference, 0.0) << name << ": bf16 changed nothing, so it did not run";
+  }
+}
+
 }  // namespace
 }  // namespace motionstyle::testing
