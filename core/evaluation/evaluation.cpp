@@ -414,7 +414,7 @@ std::string EvaluationReport::markdown() const {
     out << "\n";
   }
   out << "\nThe style experiment (style 1.0) by kind of content motion. Path error: XZ over the length"
-         " of the requested path (paths of " << kMinimumPathForPercent << " cm or more). Drift: how far a"
+         " of the requested path (paths of " << std::lround(kMinimumPathForPercent) << " cm or more). Drift: how far a"
          " foot planted in the requested contacts moves on the ground during the stance.\n\n"
       << "| Motion | Method | clips | XZ (cm) | Path error (%) | Drift (cm) | SA | Ct P | Ct R | Fv |\n"
       << "|---|---|---|---|---|---|---|---|---|---|\n";

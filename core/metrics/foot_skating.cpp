@@ -56,18 +56,11 @@ double planted_foot_drift(const GlobalPoses& poses, const BodyJoints& body, cons
   double sum = 0;
   int stances = 0;
   for (int foot = 0; foot < 2; ++foot) {
-    for (int begin = 0; begin < frames;) {
-      if (!planted[begin][foot]) {
-        ++begin;
-        continue;
-      }
-      int end = begin;
-      while (end < frames && planted[end][foot]) ++end;
-      if (end - begin >= kMinimumStanceFrames) {
-        sum += std::min(wander(poses, ankles[foot], begin, end), wander(poses, toes[foot], begin, end));
-        ++stances;
-      }
-      begin = end;
+    for (const ContactSegment& stance : contact_segments(planted, foot, frames)) {
+      if (stance.frames() < kMinimumStanceFrames) continue;
+      sum += std::min(wander(poses, ankles[foot], stance.begin, stance.end),
+                      wander(poses, toes[foot], stance.begin, stance.end));
+      ++stances;
     }
   }
   return stances == 0 ? -1.0 : sum / stances;

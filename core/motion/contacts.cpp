@@ -59,4 +59,17 @@ ContactLabels detect_contacts(const GlobalPoses& poses, const BodyJoints& body,
   return detect_contacts(foot_joints_from_poses(poses, body), frame_time, thresholds);
 }
 
+std::vector<ContactSegment> contact_segments(const ContactLabels& labels, int foot, int frames) {
+  frames = std::min(frames, static_cast<int>(labels.size()));
+  std::vector<ContactSegment> out;
+  for (int f = 0; f < frames; ++f) {
+    if (!labels[f][foot]) continue;
+    ContactSegment segment{f, f};
+    while (segment.end < frames && labels[segment.end][foot]) ++segment.end;
+    out.push_back(segment);
+    f = segment.end;
+  }
+  return out;
+}
+
 }  // namespace motionstyle

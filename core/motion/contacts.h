@@ -22,6 +22,15 @@ struct ContactThresholds {
 // Per frame, {left, right}: 1 when the foot touches the ground, else 0.
 using ContactLabels = std::vector<std::array<uint8_t, 2>>;
 
+// A run of frames [begin, end) in which one foot touches.
+struct ContactSegment {
+  int begin = 0, end = 0;
+  int frames() const { return end - begin; }
+};
+
+// The runs in which `foot` (0 left, 1 right) touches, over the first `frames` frames of `labels`.
+std::vector<ContactSegment> contact_segments(const ContactLabels& labels, int foot, int frames);
+
 // Heights (cm, world y) and speeds (cm per frame) of the four foot joints, frame by frame:
 // what contact detection needs, from world poses or from pose features alike.
 struct FootJoints {

@@ -25,34 +25,26 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
   const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
   double floor = 1e300;
   for (int f = 0; f < frames; ++f) floor = std::min({floor, at(f, feet[0][0]).y, at(f, feet[1][0]).y});
-  const int usable = std::min<int>(frames, static_cast<int>(planted.size()));
 
   for (int foot = 0; foot < 2; ++foot) {
-    for (int start = 0; start < usable;) {
-      if (!planted[start][foot]) {
-        ++start;
-        continue;
-      }
-      int end = start;
-      while (end + 1 < usable && planted[end + 1][foot]) ++end;
+    for (const ContactSegment& segment : contact_segments(planted, foot, frames)) {
+      const int start = segment.begin, end = segment.end - 1;  // Inclusive, as the easing counts.
       double height = 0;
       for (int f = start; f <= end; ++f) height += at(f, feet[foot][0]).y - floor;
-      if (height / (end - start + 1) <= kMaxPlantedAnkleHeight) {
-        for (const int slot : feet[foot]) {
-          Vec3 mean;
-          for (int f = start; f <= end; ++f) mean += at(f, slot);
-          mean = mean * (1.0 / (end - start + 1));
-          // Inside the segment: pinned; the blend frames on either side ease toward it.
-          for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
-            const int outside = f < start ? start - f : f > end ? f - end : 0;
-            const double weight = 1.0 - static_cast<double>(outside) / (kFootLockBlendFrames + 1);
-            Vec3& p = at(f, slot);
-            p.x += (mean.x - p.x) * weight;
-            p.z += (mean.z - p.z) * weight;
-          }
+      if (height / segment.frames() > kMaxPlantedAnkleHeight) continue;
+      for (const int slot : feet[foot]) {
+        Vec3 mean;
+        for (int f = start; f <= end; ++f) mean += at(f, slot);
+        mean = mean * (1.0 / segment.frames());
+        // Inside the segment: pinned; the blend frames on either side ease toward it.
+        for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
+          const int outside = f < start ? start - f : f > end ? f - end : 0;
+          const double weight = 1.0 - static_cast<double>(outside) / (kFootLockBlendFrames + 1);
+          Vec3& p = at(f, slot);
+          p.x += (mean.x - p.x) * weight;
+          p.z += (mean.z - p.z) * weight;
         }
       }
-      start = end + 1;
     }
   }
 }

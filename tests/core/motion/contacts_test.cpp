@@ -75,5 +75,21 @@ TEST(Contacts, ThresholdsAreRateIndependent) {
   EXPECT_NEAR(at_60, at_30, 0.05);
 }
 
+TEST(Contacts, SegmentsAreTheRunsOfOneFoot) {
+  const ContactLabels labels = {{1, 0}, {1, 0}, {0, 1}, {1, 1}, {1, 1}, {0, 0}, {1, 0}};
+  const auto left = contact_segments(labels, 0, 7);
+  ASSERT_EQ(left.size(), 3u);
+  EXPECT_EQ(left[0].begin, 0);
+  EXPECT_EQ(left[0].end, 2);
+  EXPECT_EQ(left[1].frames(), 2);
+  EXPECT_EQ(left[2].begin, 6);
+  EXPECT_EQ(left[2].end, 7);
+  const auto right = contact_segments(labels, 1, 4);  // Cut at 4 frames.
+  ASSERT_EQ(right.size(), 1u);
+  EXPECT_EQ(right[0].begin, 2);
+  EXPECT_EQ(right[0].end, 4);
+  EXPECT_TRUE(contact_segments({}, 0, 10).empty());
+}
+
 }  // namespace
 }  // namespace motionstyle
