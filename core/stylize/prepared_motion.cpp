@@ -35,10 +35,12 @@ Result<std::shared_ptr<const PreparedMotion>> prepare_motion(const Clip& clip, c
                                                              const ModelScaling& scaling, int window,
                                                              int overlap) {
   if (Status length = check_length(clip); !length.ok()) return length;
-  auto height = hip_height(*clip.skeleton, names);
+  auto legs = hip_height(*clip.skeleton, names);
+  if (!legs.ok()) return legs.status();
+  if (!(legs.value() > 1e-3)) return Status::Error("the skeleton's legs have no length (hip height 0)");
+  auto height = body_height(*clip.skeleton, names);
   if (!height.ok()) return height.status();
-  if (!(height.value() > 1e-3)) return Status::Error("the skeleton's legs have no length (hip height 0)");
-  const double scale = scaling.reference_hip_height / height.value();
+  const double scale = scaling.reference_body_height / height.value();
   auto analysis = analyse_clip(clip, names, {}, scale);
   if (!analysis.ok()) return analysis.status();
 

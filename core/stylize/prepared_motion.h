@@ -16,7 +16,7 @@ namespace motionstyle {
 struct ModelScaling {
   const NormalizationStats* features = nullptr;
   std::vector<float> hip_scale;   // Per hip channel (x, y, z, yaw rate): h is divided by it.
-  double reference_hip_height = 0;  // cm: the training skeleton's straight-leg hip height.
+  double reference_body_height = 0;  // cm: the training skeleton's body_height.
 };
 
 struct PreparedMotion {
