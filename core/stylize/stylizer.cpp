@@ -119,10 +119,10 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
   for (const auto& file : files) {
     auto clip = read_bvh_file(file.string());
     if (!clip.ok()) return Status::Error(file.string() + ": " + clip.message());
-    if (impl->scaling.reference_hip_height == 0) {
-      auto height = hip_height(*clip.value().skeleton);
+    if (impl->scaling.reference_body_height == 0) {
+      auto height = body_height(*clip.value().skeleton);
       if (!height.ok()) return Status::Error(file.string() + ": " + height.message());
-      impl->scaling.reference_hip_height = height.value();
+      impl->scaling.reference_body_height = height.value();
     }
     auto motion = impl->prepare({clip.value(), {}});
     if (!motion.ok()) return Status::Error(file.string() + ": " + motion.message());
@@ -414,12 +414,20 @@ Result<StylizedMotion> Stylizer::project(const ProjectRequest& request) const {
   return std::move(project(std::vector<ProjectRequest>{request})[0]);
 }
 
+Result<std::shared_ptr<const PreparedMotion>> Stylizer::prepare(const MotionInput& motion) const {
+  return impl_->prepare(motion);
+}
+
 Result<StyleScores> Stylizer::classify_style(const MotionInput& motion) const {
-  torch::InferenceMode inference;
   auto m = impl_->prepare(motion);
   if (!m.ok()) return m.status();
+  return classify_style(*m.value());
+}
+
+StyleScores Stylizer::classify_style(const PreparedMotion& motion) const {
+  torch::InferenceMode inference;
   nn::StyleClassifier classifier = impl_->bundle->style_classifier();
-  const torch::Tensor windows = impl_->feature_windows(*m.value());
+  const torch::Tensor windows = impl_->feature_windows(motion);
   const torch::Tensor probabilities =
       torch::softmax(impl_->in_batches(windows.size(0), [&](int64_t begin, int64_t end) {
         return std::vector<torch::Tensor>{classifier->forward(windows.slice(0, begin, end))};
@@ -436,21 +444,37 @@ Result<StyleScores> Stylizer::classify_style(const MotionInput& motion) const {
 Result<ContactLabels> Stylizer::contacts(const MotionInput& motion) const {
   auto m = impl_->prepare(motion);
   if (!m.ok()) return m.status();
-  return detect_clip_contacts(motion.clip, motion.names, m.value()->position_scale);
+  return contacts(motion, *m.value());
+}
+
+Result<ContactLabels> Stylizer::contacts(const MotionInput& motion, const PreparedMotion& prepared) const {
+  // At the model's rate the clip was not resampled (resample.h), so the prepared analysis
+  // holds them already, found the same way.
+  const ClipAnalysis& a = prepared.analysis;
+  if (std::fabs(a.source_frame_time - kModelFrameTime) < 1e-12 &&
+      static_cast<int>(a.contacts.size()) == motion.clip.frames) {
+    return a.contacts;
+  }
+  return detect_clip_contacts(motion.clip, motion.names, prepared.position_scale);
 }
 
 Result<ContactLabels> Stylizer::hip_contacts(const MotionInput& motion) const {
-  torch::InferenceMode inference;
   auto m = impl_->prepare(motion);
   if (!m.ok()) return m.status();
-  const PreparedMotion& p = *m.value();
+  return hip_contacts(*m.value());
+}
+
+ContactLabels Stylizer::hip_contacts(const PreparedMotion& p) const {
+  torch::InferenceMode inference;
   const torch::Tensor hip = torch::from_blob(const_cast<float*>(p.hip.data()), {1, p.frames(), 4});
   const torch::Tensor down = (impl_->bundle->contact_net()->forward(hip)[0] > 0).to(torch::kUInt8).contiguous();
   const uint8_t* d = down.data_ptr<uint8_t>();
   // Back to the clip's own frames: the nearest model frame of each.
-  ContactLabels out(motion.clip.frames);
-  for (int f = 0; f < motion.clip.frames; ++f) {
-    const int t = std::clamp(static_cast<int>(std::lround(f * motion.clip.frame_time / kModelFrameTime)), 0,
+  const int source_frames = p.analysis.source_frames;
+  const double source_frame_time = p.analysis.source_frame_time;
+  ContactLabels out(source_frames);
+  for (int f = 0; f < source_frames; ++f) {
+    const int t = std::clamp(static_cast<int>(std::lround(f * source_frame_time / kModelFrameTime)), 0,
                              p.frames() - 1);
     out[f] = {d[t * 2], d[t * 2 + 1]};
   }

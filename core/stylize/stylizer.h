@@ -19,6 +19,8 @@
 
 namespace motionstyle {
 
+struct PreparedMotion;  // prepared_motion.h: a clip as the networks and the metrics read it.
+
 // How far each factor moves from the content's code (0) to the target's (1).
 struct StyleFactors {
   double style = 1.0;
@@ -158,6 +160,14 @@ class Stylizer {
   // The contacts its hip velocity implies: f_delta(h) > 0.5 (per frame, at its rate). What a
   // motion's own contacts are compared with when there is no reference (the paper's *).
   Result<ContactLabels> hip_contacts(const MotionInput& motion) const;
+
+  // The same three questions of a clip prepared once (resampled, measured at the model's size,
+  // normalised), for callers that ask several: POST /metrics prepares each clip once.
+  Result<std::shared_ptr<const PreparedMotion>> prepare(const MotionInput& motion) const;
+  StyleScores classify_style(const PreparedMotion& motion) const;
+  // `motion` is what `prepared` was prepared from.
+  Result<ContactLabels> contacts(const MotionInput& motion, const PreparedMotion& prepared) const;
+  ContactLabels hip_contacts(const PreparedMotion& motion) const;
 
   // The bundled style clips' names (for {"name": ...}), and each one's length in seconds.
   std::vector<std::string> style_names() const;

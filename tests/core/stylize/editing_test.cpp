@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "core/motion/resample.h"
+
 #include "stylizer_test_support.h"
 
 namespace motionstyle::testing {
@@ -115,6 +117,23 @@ TEST(ClassifyStyle, NamesTheStyleOfABundledStyleClip) {
   double sum = 0;
   for (const auto& [label, p] : scores.value().scores) sum += p;
   EXPECT_NEAR(sum, 1.0, 1e-4);
+}
+
+TEST(Contacts, APreparedClipAnswersAsTheClipDoesAtAnyRate) {
+  // POST /metrics prepares a clip once and asks it every question: the answers must be those
+  // of the one-call forms, at the model's rate (read off the analysis) and at others (detected).
+  const Stylizer& stylizer = bundled_stylizer();
+  for (const Clip& clip : {load_sample(kWalk), resample(load_sample(kWalk), 1.0 / 60.0)}) {
+    const MotionInput motion{clip, {}};
+    auto prepared = stylizer.prepare(motion);
+    ASSERT_TRUE(prepared.ok()) << prepared.message();
+    auto contacts = stylizer.contacts(motion, *prepared.value());
+    ASSERT_TRUE(contacts.ok()) << contacts.message();
+    EXPECT_EQ(contacts.value(), stylizer.contacts(motion).value());
+    EXPECT_EQ(contacts.value().size(), static_cast<size_t>(clip.frames));
+    EXPECT_EQ(stylizer.hip_contacts(*prepared.value()), stylizer.hip_contacts(motion).value());
+    EXPECT_EQ(stylizer.classify_style(*prepared.value()).predicted, stylizer.classify_style(motion).value().predicted);
+  }
 }
 
 }  // namespace
