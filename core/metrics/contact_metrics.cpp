@@ -68,4 +68,20 @@ ContactChangeCounts count_contact_changes(const ContactLabels& predicted, const 
   return c;
 }
 
+int count_touch_downs(const ContactLabels& labels) {
+  int touch_downs = 0;
+  const int frames = static_cast<int>(labels.size());
+  for (int foot = 0; foot < 2; ++foot) {
+    for (const ContactSegment& stance : contact_segments(labels, foot, frames)) touch_downs += stance.begin > 0;
+  }
+  return touch_downs;
+}
+
+double flight_fraction(const ContactLabels& labels) {
+  if (labels.empty()) return 0.0;
+  long airborne = 0;
+  for (const auto& frame : labels) airborne += !frame[0] && !frame[1];
+  return static_cast<double>(airborne) / labels.size();
+}
+
 }  // namespace motionstyle

@@ -28,4 +28,15 @@ struct ContactChangeCounts {
 ContactChangeCounts count_contact_changes(const ContactLabels& predicted, const ContactLabels& truth,
                                           int tolerance = kContactChangeTolerance);
 
+// Touch-downs over both feet: frames at which a foot comes down after being off the ground
+// (a contact already there at frame 0 is not one).
+int count_touch_downs(const ContactLabels& labels);
+
+// The share of frames in which neither foot touches: a run's flight phases.
+double flight_fraction(const ContactLabels& labels);
+
+// Contacts are a run's when flight_fraction reaches this: real runs show 0.15 (elderly) to 0.65
+// (active); walks ~0.04, from the labels' blur at heel strike and toe-off.
+constexpr double kRunFlightFraction = 0.1;
+
 }  // namespace motionstyle

@@ -48,5 +48,33 @@ TEST(ContactPrecisionRecall, RealClipAgainstItselfShiftedByTwoFrames) {
   EXPECT_LT(count_contact_changes(shifted, labels, 1).recall(), 0.2);
 }
 
+TEST(TouchDowns, CountEachFootComingDownButNotAContactAtTheStart) {
+  // Left: planted at the start (not a touch-down), then down again at frame 4. Right: down at 2.
+  const ContactLabels labels = from_string("##..##", "..##..");
+  EXPECT_EQ(count_touch_downs(labels), 2);
+  EXPECT_EQ(count_touch_downs(from_string("####", "####")), 0);
+}
+
+TEST(TouchDowns, FlightIsTheShareOfFramesWithBothFeetUp) {
+  EXPECT_DOUBLE_EQ(flight_fraction(from_string("#...", "..#.")), 0.5);
+  EXPECT_DOUBLE_EQ(flight_fraction(from_string("##", "##")), 0.0);
+  EXPECT_DOUBLE_EQ(flight_fraction({}), 0.0);
+}
+
+TEST(TouchDowns, ARealRunHasFlightAndAWalkHasNone) {
+  const auto labels_of = [](const char* name) {
+    const Clip clip = testing::load_sample(name);
+    return detect_contacts(forward_kinematics(clip), BodyJoints::Resolve(*clip.skeleton).value(), clip.frame_time);
+  };
+  const ContactLabels walk = labels_of("dataset-2_walk_normal_001");
+  // Heel strike and toe-off blur the labels: a walk shows a few frames with both feet up.
+  EXPECT_LT(flight_fraction(walk), kRunFlightFraction);
+  EXPECT_GT(count_touch_downs(walk), 4);
+  const ContactLabels run = labels_of("dataset-2_run_active_003");
+  EXPECT_GT(flight_fraction(run), 0.3);
+  EXPECT_GT(flight_fraction(labels_of("dataset-2_run_elderly_004")), kRunFlightFraction);
+  EXPECT_GT(count_touch_downs(run), 4);
+}
+
 }  // namespace
 }  // namespace motionstyle
