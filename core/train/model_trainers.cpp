@@ -42,10 +42,12 @@ class ContactNetTrainer : public NetworkTrainer<nn::ContactNet> {
 
 class ManifoldTrainer : public NetworkTrainer<nn::Manifold> {
  public:
-  ManifoldTrainer(const nn::ManifoldOptions& o, double beta) : NetworkTrainer("manifold", nn::Manifold(o)), beta_(beta) {}
+  ManifoldTrainer(const nn::ManifoldOptions& o, double beta, double spread_weight)
+      : NetworkTrainer("manifold", nn::Manifold(o)), beta_(beta), spread_weight_(spread_weight) {}
   std::string hyper_parameters() const override {
     auto j = nlohmann::json::parse(nn::to_json(net_->options()));
     j["beta"] = beta_;
+    j["spread_weight"] = spread_weight_;
     return j.dump();
   }
 
@@ -59,26 +61,38 @@ class ManifoldTrainer : public NetworkTrainer<nn::Manifold> {
     const torch::Tensor rec = torch::l1_loss(reconstruction, b.features);
     const torch::Tensor kl = nn::kl_divergence(posterior);
     const double beta = beta_ * std::min(1.0, progress / 0.1);
-    const torch::Tensor total = rec + beta * kl;
-    return {total, {{"rec_l1", rec.item<double>()}, {"kl", kl.item<double>()}}};
+    const torch::Tensor spread = spread_error(reconstruction, b.features);
+    torch::Tensor total = rec + beta * kl;
+    if (spread_weight_ > 0) total = total + spread_weight_ * spread;
+    return {total, {{"rec_l1", rec.item<double>()}, {"kl", kl.item<double>()}, {"spread_l1", spread.item<double>()}}};
   }
 
   std::string evaluate(const TrainingSet& data) override {
-    double posterior_error = 0, prior_error = 0, windows = 0;
+    double posterior_error = 0, prior_error = 0, windows = 0, decoded_spread = 0, real_spread = 0;
     for (const WindowBatch& b : data.sequential(Split::kValidation, 64)) {
       const nn::LatentDistribution posterior = net_->encode(b.features, b.hip);
-      posterior_error += torch::l1_loss(net_->decode(b.hip, posterior.mean), b.features).item<double>() * b.hip.size(0);
+      const torch::Tensor decoded = net_->decode(b.hip, posterior.mean);
+      posterior_error += torch::l1_loss(decoded, b.features).item<double>() * b.hip.size(0);
+      decoded_spread += decoded.std(1, /*unbiased=*/false).mean().item<double>() * b.hip.size(0);
+      real_spread += b.features.std(1, /*unbiased=*/false).mean().item<double>() * b.hip.size(0);
       prior_error += torch::l1_loss(net_->decode(b.hip, torch::randn_like(posterior.mean)), b.features).item<double>() * b.hip.size(0);
       windows += b.hip.size(0);
     }
     return nlohmann::json{{"reconstruction_l1", posterior_error / std::max(1.0, windows)},
                           {"prior_sample_l1", prior_error / std::max(1.0, windows)},
+                          // How much of the real motion's range over a window the decoder keeps.
+                          {"spread_ratio", decoded_spread / std::max(1e-9, real_spread)},
                           {"windows", windows}}
         .dump();
   }
 
  private:
-  double beta_;
+  // Per window and feature, |std over time of `decoded` - that of `real`|, averaged.
+  static torch::Tensor spread_error(const torch::Tensor& decoded, const torch::Tensor& real) {
+    return (decoded.std(1, /*unbiased=*/false) - real.std(1, /*unbiased=*/false)).abs().mean();
+  }
+
+  double beta_, spread_weight_;
 };
 
 class StyleClassifierTrainer : public NetworkTrainer<nn::StyleClassifier> {
@@ -111,8 +125,9 @@ class StyleClassifierTrainer : public NetworkTrainer<nn::StyleClassifier> {
 std::unique_ptr<ModelTrainer> make_contact_net_trainer(const nn::ContactNetOptions& options) {
   return std::make_unique<ContactNetTrainer>(options);
 }
-std::unique_ptr<ModelTrainer> make_manifold_trainer(const nn::ManifoldOptions& options, double beta) {
-  return std::make_unique<ManifoldTrainer>(options, beta);
+std::unique_ptr<ModelTrainer> make_manifold_trainer(const nn::ManifoldOptions& options, double beta,
+                                                    double spread_weight) {
+  return std::make_unique<ManifoldTrainer>(options, beta, spread_weight);
 }
 std::unique_ptr<ModelTrainer> make_style_classifier_trainer(const nn::StyleClassifierOptions& options) {
   return std::make_unique<StyleClassifierTrainer>(options);

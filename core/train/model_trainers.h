@@ -16,8 +16,12 @@ namespace motionstyle {
 std::unique_ptr<ModelTrainer> make_contact_net_trainer(const nn::ContactNetOptions& options);
 
 // The manifold: L1 reconstruction of the normalised features plus beta times the KL term
-// (beta warmed up over the first tenth of training). No contact loss.
-std::unique_ptr<ModelTrainer> make_manifold_trainer(const nn::ManifoldOptions& options, double beta);
+// (beta warmed up over the first tenth of training), plus spread_weight times the L1 distance
+// between each feature's standard deviation over the window in the decoded and the real motion.
+// No contact loss. The spread term is there because L1 alone lets the decoder hedge where the
+// latent leaves the phase of a gesture uncertain, which shrinks its range (waves lost ~30%).
+std::unique_ptr<ModelTrainer> make_manifold_trainer(const nn::ManifoldOptions& options, double beta,
+                                                    double spread_weight = 0.0);
 
 // Style classifier: cross-entropy over the style labels.
 std::unique_ptr<ModelTrainer> make_style_classifier_trainer(const nn::StyleClassifierOptions& options);

@@ -21,7 +21,7 @@ const char* kUsage =
     "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
-    "                         [--style-weight F] [--posture-weight F] [--foot-weight F]\n"
+    "                         [--spread-weight F] [--style-weight F] [--posture-weight F] [--foot-weight F]\n"
     "                         [--timing-weight F] [--init FILE] [--checkpoint-every N]\n"
     "                         [--log-every N] [--autocast-bf16]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
@@ -31,6 +31,8 @@ const char* kUsage =
     "    split, resuming from DIR/MODEL.ckpt (default work dir: build/training) if present,\n"
     "    and writes the finished model to --out (default models/default) with its validation\n"
     "    metrics. Losses go to DIR/MODEL_loss.csv. --beta: the manifold's KL weight;\n"
+    "    --spread-weight: the manifold's loss on each feature's range over the window, decoded\n"
+    "    against real (default 0);\n"
     "    --style-weight: the transfer net's L_style weight (default 0, as in the paper);\n"
     "    --posture-weight: its supervised posture loss against the real clip of the content in\n"
     "    the target style (default 0); --foot-weight: its planted-foot loss, feet still where\n"
@@ -105,7 +107,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
   options.work_dir = "build/training";
   options.out_dir = "models/default";
   int threads = 2;
-  double beta = 1e-3;
+  double beta = 1e-3, spread_weight = 0.0;
   TransferLossWeights transfer_weights;
   bool steps_given = false;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -120,6 +122,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--seed" && has_value) options.seed = std::stoull(args[++i]);
     else if (a == "--threads" && has_value) threads = std::stoi(args[++i]);
     else if (a == "--beta" && has_value) beta = std::stod(args[++i]);
+    else if (a == "--spread-weight" && has_value) spread_weight = std::stod(args[++i]);
     else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
     else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
     else if (a == "--foot-weight" && has_value) transfer_weights.foot = std::stod(args[++i]);
@@ -155,7 +158,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     trainer = make_style_classifier_trainer(o);
     if (!steps_given) options.steps = 6000;
   } else if (model == "manifold") {
-    trainer = make_manifold_trainer({}, beta);
+    trainer = make_manifold_trainer({}, beta, spread_weight);
     if (!steps_given) options.steps = 30000;
     options.learning_rate = std::min(options.learning_rate, 5e-4);
   } else if (model == "transfer_net") {
