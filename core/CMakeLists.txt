@@ -91,8 +91,12 @@ motionstyle_warnings(motionstyle_stylize)
 # training data (the engine itself never includes core/train).
 add_library(motionstyle_evaluation
   evaluation/adain_baseline.cpp
+  evaluation/contact_editing_eval.cpp
+  evaluation/eval_pictures.cpp
   evaluation/evaluation.cpp
+  evaluation/filmstrip.cpp
   evaluation/posture_classifier.cpp
+  evaluation/proportions.cpp
 )
 target_link_libraries(motionstyle_evaluation PUBLIC motionstyle_stylize)
 target_precompile_headers(motionstyle_evaluation PRIVATE nn/torch_pch.h)

@@ -14,6 +14,7 @@ const char* kUsage =
     "usage: motionstyle-eval --data PATH [--models DIR] [--seconds S] [--limit N] [--seed N]\n"
     "                        [--threads N] [--out FILE] [--no-foot-lock]\n"
     "                        [--no-path-correction] [--no-reversal] [--precision P]\n"
+    "                        [--no-contact-editing] [--pictures DIR]\n"
     "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
     "  validation clip of at least S seconds (default 3) is cut to S seconds and restyled by\n"
     "  another validation clip of another style; FMD is against the training clips of the\n"
@@ -22,7 +23,9 @@ const char* kUsage =
     "  --no-path-correction: the transfer network's hip velocity as predicted\n"
     "  (StylizerOptions::keep_path off). --no-reversal: backward walks restyled as they are\n"
     "  (StylizerOptions::reverse_backward_motion off). --precision: auto, fp32 (default) or\n"
-    "  bf16, the networks' arithmetic (core/nn/precision.h).\n";
+    "  bf16, the networks' arithmetic (core/nn/precision.h). --no-contact-editing: leave out\n"
+    "  the footstep and switching-legs experiments (the slowest part). --pictures: draw a few\n"
+    "  transfers as SVG into DIR (docs/eval/ for docs/EVALUATION.md, which links them there).\n";
 
 }  // namespace
 
@@ -45,6 +48,8 @@ int main(int argc, char** argv) {
     else if (a == "--no-foot-lock") engine.lock_feet = false;
     else if (a == "--no-path-correction") engine.keep_path = false;
     else if (a == "--no-reversal") engine.reverse_backward_motion = false;
+    else if (a == "--no-contact-editing") options.contact_editing = false;
+    else if (a == "--pictures" && has_value) options.pictures_dir = argv[++i];
     else if (a == "--precision" && has_value) {
       auto p = nn::parse_precision(argv[++i]);
       if (!p.ok()) {

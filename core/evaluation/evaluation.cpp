@@ -8,12 +8,15 @@
 #include <random>
 #include <sstream>
 
+#include "core/metrics/contact_metrics.h"
 #include "core/metrics/foot_skating.h"
 #include "core/metrics/motion_fmd.h"
 #include "core/metrics/trajectory_error.h"
 #include "core/motion/bvh.h"
 #include "core/evaluation/adain_baseline.h"
+#include "core/evaluation/eval_pictures.h"
 #include "core/evaluation/posture_classifier.h"
+#include "core/evaluation/proportions.h"
 
 namespace motionstyle {
 namespace {
@@ -34,13 +37,36 @@ struct EvalClip {
   Clip clip;
   ClipAnalysis analysis;
   std::string style;
+  std::string content;  // e.g. "walk".
 };
+
+// `features` with every joint's local position divided by `scale`.
+PoseFeatures positions_divided(PoseFeatures features, double scale) {
+  const int joints = features.dimension / kFeaturesPerJoint;
+  for (int f = 0; f < features.frames; ++f) {
+    float* row = features.values.data() + static_cast<size_t>(f) * features.dimension;
+    for (int j = 0; j < joints; ++j)
+      for (int axis = 0; axis < 3; ++axis) row[j * kFeaturesPerJoint + axis] /= static_cast<float>(scale);
+  }
+  return features;
+}
+
+// The rigs of other proportions that the style experiment is repeated on.
+struct ProportionVariant {
+  const char* name;
+  double body_scale, limb_scale;
+};
+constexpr ProportionVariant kProportionVariants[] = {
+    {"Rig x0.85", 0.85, 1.0}, {"Rig x1.15", 1.15, 1.0}, {"Limbs x0.9", 1.0, 0.9}, {"Limbs x1.1", 1.0, 1.1}};
 
 // What one output is held to.
 struct Expectation {
   std::optional<RootTrajectory> path;
   const ContactLabels* contacts = nullptr;  // nullptr: f_delta of the output's own hip.
   std::string style;
+  // The rig's size against the capture's (proportions.h): the posture judge, trained on the
+  // capture, sees positions divided by it.
+  double body_scale = 1.0;
 };
 
 RootTrajectory path_of(const HipVelocity& hip, const RootTrajectory& start, double speed = 1.0) {
@@ -64,9 +90,10 @@ class Table {
         const PostureClassifier* posture)
       : stylizer_(stylizer), training_(training_velocities), posture_(posture) {}
 
-  int kind_row(const std::string& kind, const std::string& method) {
+  int kind_row(const std::string& kind, const std::string& method,
+               EvaluationRow::Section section = EvaluationRow::Section::kByKind) {
     const int r = row(kind, method);
-    rows_[r].by_kind = true;
+    rows_[r].section = section;
     return r;
   }
 
@@ -102,6 +129,19 @@ class Table {
       }
     }
     if (expect.contacts) {
+      const int requested_touch_downs = count_touch_downs(*expect.contacts);
+      if (requested_touch_downs >= 2) {
+        const double ratio = static_cast<double>(count_touch_downs(m.contacts)) / requested_touch_downs;
+        r.touch_down_ratio += ratio;
+        r.touch_downs_within += std::abs(ratio - 1.0) <= kTouchDownTolerance;
+        r.touch_down_samples += 1;
+      }
+      const double requested_flight = flight_fraction(*expect.contacts);
+      if (requested_flight >= kRunFlightFraction) {
+        r.flight_output += flight_fraction(m.contacts);
+        r.flight_requested += requested_flight;
+        r.flight_samples += 1;
+      }
       const double drift = planted_foot_drift(m.poses, m.body, *expect.contacts);
       if (drift >= 0) {
         r.planted_drift_cm += drift;
@@ -120,7 +160,8 @@ class Table {
     add_joint_velocities(m.features.values.data(), m.features.frames, &it->second);
     auto style = stylizer_.classify_style({output, {}});
     const bool recognised = style.ok() && style.value().predicted == expect.style;
-    const int posture_verdict = posture_->classify(m.features);
+    const int posture_verdict =
+        posture_->classify(expect.body_scale == 1.0 ? m.features : positions_divided(m.features, expect.body_scale));
     const auto& labels = stylizer_.style_labels();
     const bool posture_recognised = posture_verdict >= 0 && labels[posture_verdict] == expect.style;
     r.style_accuracy += recognised;
@@ -129,6 +170,10 @@ class Table {
     per_style[0] += 1;
     per_style[1] += recognised;
     per_style[2] += posture_recognised;
+    if (posture_verdict >= 0) ++r.posture_verdicts[expect.style][labels[posture_verdict]];
+    const double spread = posture_spread_cm(m.features) / expect.body_scale;
+    r.spread_by_style[expect.style] += spread;
+    r.spread_cm += spread;
     r.samples += 1;
   }
 
@@ -144,10 +189,16 @@ class Table {
       for (auto& [style, counts] : r.by_style) {
         counts[1] /= counts[0];
         counts[2] /= counts[0];
+        r.spread_by_style[style] /= counts[0];
       }
+      r.spread_cm /= n;
       r.foot_skating /= n;
       r.path_error_percent /= std::max(1L, r.path_samples);
       r.planted_drift_cm /= std::max(1L, r.drift_samples);
+      r.touch_down_ratio /= std::max(1L, r.touch_down_samples);
+      r.touch_downs_within /= std::max(1L, r.touch_down_samples);
+      r.flight_output /= std::max(1L, r.flight_samples);
+      r.flight_requested /= std::max(1L, r.flight_samples);
       r.contact_precision = counts_[i].precision();
       r.contact_recall = counts_[i].recall();
       // FMD per target style against that style's training clips, averaged over the styles.
@@ -179,6 +230,23 @@ struct Planned {
   Expectation expect;
 };
 
+// The verdict other than `style` that the posture classifier gave most often to outputs meant to
+// be `style`; "-" if it gave none.
+std::string most_common_other(const std::map<std::string, std::map<std::string, int>>& verdicts,
+                              const std::string& style) {
+  std::string best = "-";
+  int best_count = 0;
+  const auto found = verdicts.find(style);
+  if (found == verdicts.end()) return best;
+  for (const auto& [verdict, count] : found->second) {
+    if (verdict != style && count > best_count) {
+      best = verdict;
+      best_count = count;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& index,
@@ -200,7 +268,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     auto analysis = analyse_clip(cut);
     if (!analysis.ok()) return Status::Error(entry.path + ": " + analysis.message());
     if (is_validation) {
-      validation.push_back({cut, std::move(analysis.value()), entry.style});
+      validation.push_back({cut, std::move(analysis.value()), entry.style, entry.content});
     } else {
       auto [it, inserted] = training.try_emplace(entry.style, joint_velocity_dimension());
       add_joint_velocities(analysis.value().features.values.data(), analysis.value().features.frames, &it->second);
@@ -261,6 +329,8 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   const int locomotion_content = table.kind_row("Locomotion", kContent);
   const int in_place = table.kind_row("In place", kOurs);
   const int in_place_content = table.kind_row("In place", kContent);
+  // What the manifold alone keeps of a gesture's range: the content projected onto it.
+  const int in_place_projected = table.kind_row("In place", "Content, projected");
   const int turns = table.kind_row("Sharp turns", kOurs);
   const int turns_content = table.kind_row("Sharp turns", kContent);
   const int reversed = table.kind_row("Time-reversed locomotion", kOurs);
@@ -268,6 +338,12 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   // Contact 1.0 where a timing can be transferred at all: both clips walk or run.
   const int walking_timing = table.kind_row("Contact 1.0, locomotion from locomotion", kOurs);
   const int walking_timing_content = table.kind_row("Contact 1.0, locomotion from locomotion", kContent);
+  // The style experiment on rigs of other proportions: {Ours, Content unchanged} per variant.
+  std::vector<std::pair<int, int>> proportion_rows;
+  for (const ProportionVariant& v : kProportionVariants) {
+    proportion_rows.emplace_back(table.kind_row(v.name, kOurs, EvaluationRow::Section::kProportions),
+                                 table.kind_row(v.name, kContent, EvaluationRow::Section::kProportions));
+  }
 
   double data_skating = 0;
   const int batch_pairs = std::max(1, options.requests_per_batch / 8);
@@ -277,7 +353,9 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     std::vector<Planned> planned;
     std::vector<ProjectRequest> projections;
     std::vector<Planned> projected;
-    std::deque<EvalClip> backwards;
+    // Clips made from the pairs' (played backwards, other proportions). A deque: the
+    // expectations point at their contacts until the batch is measured.
+    std::deque<EvalClip> made;
     for (size_t p = first; p < last; ++p) {
       const EvalClip& c = validation[pairs[p].first];
       const EvalClip& s = validation[pairs[p].second];
@@ -306,6 +384,10 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
       const int kind = stands ? in_place : locomotion;
       add(kind, {1, 0, 0}, 1, std::nullopt, keep);
       table.measure(stands ? in_place_content : locomotion_content, c.clip, keep);
+      if (stands) {
+        projections.push_back({content, 1.0, std::nullopt});
+        projected.push_back({in_place_projected, keep});
+      }
       if (!stands && path_length(s.analysis.root) >= kInPlacePathCm) {
         const Expectation timing{content_path, &s.analysis.contacts, s.style};
         add(walking_timing, {1, 1, 0}, 1, std::nullopt, timing);
@@ -315,13 +397,28 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
         add(turns, {1, 0, 0}, 1, std::nullopt, keep);
         table.measure(turns_content, c.clip, keep);
       }
+      for (size_t v = 0; v < std::size(kProportionVariants); ++v) {
+        const ProportionVariant& variant = kProportionVariants[v];
+        Clip content_clip = with_proportions(c.clip, variant.body_scale, variant.limb_scale);
+        auto a = analyse_clip(content_clip);
+        if (!a.ok()) return Status::Error(std::string(variant.name) + " clip: " + a.message());
+        made.push_back({std::move(content_clip), std::move(a.value()), c.style, c.content});
+        const EvalClip& m = made.back();
+        const Clip style_clip = with_proportions(s.clip, variant.body_scale, variant.limb_scale);
+        const Expectation e{m.analysis.root, &m.analysis.contacts, s.style, variant.body_scale};
+        const MotionInput style_input{style_clip, {}};
+        requests.push_back({{m.clip, {}}, {style_input, ""}, std::nullopt, std::nullopt, {1, 0, 0}, 1});
+        planned.push_back({proportion_rows[v].first, e});
+        // The content as it is, judged against its own style: how well the judges know real
+        // clips of these proportions.
+        table.measure(proportion_rows[v].second, m.clip, {m.analysis.root, &m.analysis.contacts, c.style, variant.body_scale});
+      }
       if (!stands) {
         Clip back = time_reversed(c.clip);
         auto a = analyse_clip(back);
         if (!a.ok()) return Status::Error("time-reversed clip: " + a.message());
-        // A deque: the expectations point at its clips' contacts until the batch is measured.
-        backwards.push_back({std::move(back), std::move(a.value()), c.style});
-        const EvalClip& b = backwards.back();
+        made.push_back({std::move(back), std::move(a.value()), c.style, c.content});
+        const EvalClip& b = made.back();
         const Expectation back_keep{b.analysis.root, &b.analysis.contacts, s.style};
         requests.push_back({{b.clip, {}}, {style, ""}, std::nullopt, std::nullopt, {1, 0, 0}, 1});
         planned.push_back({reversed, back_keep});
@@ -360,12 +457,30 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   }
 
   EvaluationReport report;
+  if (options.contact_editing) {
+    std::vector<EditingClip> contents;
+    for (const auto& [content, style] : pairs) contents.push_back({&validation[content].clip, &validation[content].analysis.contacts});
+    auto editing = evaluate_contact_editing(stylizer, contents);
+    if (!editing.ok()) return editing.status();
+    report.editing = std::move(editing).value();
+  }
+  if (!options.pictures_dir.empty()) {
+    std::vector<PictureClip> clips;
+    for (const EvalClip& c : validation) clips.push_back({&c.clip, &c.analysis, c.style, c.content});
+    auto pictures = write_transfer_pictures(stylizer, clips, options.pictures_dir);
+    if (!pictures.ok()) return pictures.status();
+    report.pictures = std::move(pictures).value();
+  }
+  std::map<std::string, int> real_per_style;
   for (const EvalClip& c : validation) {
+    report.real_spread_by_style[c.style] += posture_spread_cm(c.analysis.features);
+    ++real_per_style[c.style];
     auto verdict = stylizer.classify_style({c.clip, {}});
     report.real_accuracy += verdict.ok() && verdict.value().predicted == c.style;
     const int p = posture.classify(c.analysis.features);
     report.real_posture_accuracy += p >= 0 && labels[p] == c.style;
   }
+  for (auto& [style, spread] : report.real_spread_by_style) spread /= real_per_style[style];
   report.real_clips = static_cast<int>(validation.size());
   report.real_accuracy /= std::max<size_t>(1, validation.size());
   report.real_posture_accuracy /= std::max<size_t>(1, validation.size());
@@ -382,7 +497,7 @@ std::string EvaluationReport::markdown() const {
   out << "| Experiment | Method | XZ (cm) | Angle (rad) | FMD | SA | SA (posture) | Ct P | Ct R | Fv |\n"
       << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const EvaluationRow& r : rows) {
-    if (r.by_kind) continue;
+    if (r.section != EvaluationRow::Section::kMain) continue;
     const char* star = r.contacts_from_hip ? "*" : "";
     out.precision(2);
     out << "| " << r.experiment << " | " << r.method << " | " << r.xz_cm << " | ";
@@ -404,22 +519,40 @@ std::string EvaluationReport::markdown() const {
          " classifier names their style " << real_accuracy << " of the time, the posture-only classifier "
       << real_posture_accuracy << ".\n";
   for (const EvaluationRow& r : rows) {
-    if (r.experiment != "Style 1.0" || r.method != "Ours") continue;
-    out << "\nStyle 1.0, Ours, by target style: SA by the bundled classifier / by the posture classifier.\n\n|";
+    const bool hip_replaced = r.method == "Replacing (style clip's h)";
+    if (!(r.experiment == "Style 1.0" && r.method == kOurs) && !hip_replaced) continue;
+    out << "\n" << r.experiment << ", " << r.method
+        << ", by target style: SA by the bundled classifier / by the posture classifier; what the posture"
+           " classifier most often named instead; the joints' spread about their mean pose (cm), against"
+           " the real clips of that style.\n\n| |";
     for (const auto& [style, counts] : r.by_style) out << " " << style << " |";
-    out << "\n|";
+    out << "\n|---|";
     for (size_t i = 0; i < r.by_style.size(); ++i) out << "---|";
-    out << "\n|";
+    out << "\n| SA |";
     for (const auto& [style, counts] : r.by_style) out << " " << counts[1] << " / " << counts[2] << " |";
+    out << "\n| posture classifier's other verdict |";
+    for (const auto& [style, counts] : r.by_style) out << " " << most_common_other(r.posture_verdicts, style) << " |";
+    out << "\n| spread: output / real |";
+    out.precision(2);
+    for (const auto& [style, counts] : r.by_style) {
+      const auto real = real_spread_by_style.find(style);
+      out << " " << r.spread_by_style.at(style) << " / "
+          << (real == real_spread_by_style.end() ? 0.0 : real->second) << " |";
+    }
+    out.precision(3);
     out << "\n";
   }
   out << "\nThe style experiment (style 1.0) by kind of content motion. Path error: XZ over the length"
          " of the requested path (paths of " << std::lround(kMinimumPathForPercent) << " cm or more). Drift: how far a"
-         " foot planted in the requested contacts moves on the ground during the stance.\n\n"
-      << "| Motion | Method | clips | XZ (cm) | Path error (%) | Drift (cm) | SA | Ct P | Ct R | Fv |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|\n";
+         " foot planted in the requested contacts moves on the ground during the stance. Spread: how far"
+         " the joints range about their mean pose (the posture judge's standard deviations, averaged)."
+         " Touch-downs: the output's over the requested contacts' (clips with 2 or more), and the share"
+         " of clips within 15%. Flight: frames with both feet up, output / requested, where the"
+         " request is a run (10% of frames or more; clips in brackets).\n\n"
+      << "| Motion | Method | clips | XZ (cm) | Path error (%) | Drift (cm) | SA | Ct P | Ct R | Fv | Spread (cm) | Touch-downs | within 15% | Flight (%) |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const EvaluationRow& r : rows) {
-    if (!r.by_kind) continue;
+    if (r.section != EvaluationRow::Section::kByKind) continue;
     out.precision(2);
     out << "| " << r.experiment << " | " << r.method << " | " << r.samples << " | " << r.xz_cm << " | ";
     out.precision(1);
@@ -429,7 +562,42 @@ std::string EvaluationReport::markdown() const {
     out.precision(3);
     out << r.style_accuracy << " | " << r.contact_precision << " | " << r.contact_recall << " | ";
     out.precision(2);
-    out << r.foot_skating << " |\n";
+    out << r.foot_skating << " | " << r.spread_cm << " | ";
+    if (r.touch_down_samples > 0) out << r.touch_down_ratio << " | " << r.touch_downs_within << " | ";
+    else out << "- | - | ";
+    out.precision(1);
+    if (r.flight_samples > 0) {
+      out << 100.0 * r.flight_output << " / " << 100.0 * r.flight_requested << " (" << r.flight_samples << ")";
+    } else {
+      out << "-";
+    }
+    out << " |\n";
+  }
+  out << "\nThe style experiment (style 1.0) on rigs of other proportions made from the same clips"
+         " (content and style alike): scaled as a whole, or with arms and legs shortened or"
+         " lengthened (the root raised by the legs' change). XZ and Fv are in the rig's own cm; the"
+         " posture judge sees positions divided by the rig's scale. The first row is the capture's"
+         " own proportions (the main table's Style 1.0 row).\n\n"
+      << "| Rig | Method | clips | XZ (cm) | Path error (%) | SA | SA (posture) | Ct P | Ct R | Fv | Drift (cm) | Spread (cm) |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const EvaluationRow& r : rows) {
+    if (r.section != EvaluationRow::Section::kProportions && !(r.experiment == "Style 1.0" && r.method == kOurs)) continue;
+    out.precision(2);
+    out << "| " << (r.section == EvaluationRow::Section::kMain ? "As captured" : r.experiment) << " | " << r.method
+        << " | " << r.samples << " | " << r.xz_cm << " | ";
+    out.precision(1);
+    if (r.path_samples > 0) out << r.path_error_percent; else out << "-";
+    out.precision(3);
+    out << " | " << r.style_accuracy << " | " << r.posture_accuracy << " | " << r.contact_precision << " | "
+        << r.contact_recall << " | ";
+    out.precision(2);
+    out << r.foot_skating << " | " << r.planted_drift_cm << " | " << r.spread_cm << " |\n";
+  }
+  if (!editing.empty()) out << contact_editing_markdown(editing);
+  if (!pictures.empty()) {
+    out << "\nSome transfers drawn: the content, the output at default factors (style 1.0) and a real"
+           " clip of the target style doing the same thing.\n\n";
+    for (const std::string& file : pictures) out << "![" << file << "](" << "eval/" << file << ")\n\n";
   }
   return out.str();
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/evaluation/contact_editing_eval.h"
 #include "core/stylize/stylizer.h"
 #include "core/train/dataset.h"
 
@@ -20,12 +21,16 @@ constexpr double kMinimumPathForPercent = 100.0;
 // "sharp turn" when its facing turns more than this (radians, 45 degrees).
 constexpr double kInPlacePathCm = 50.0;
 constexpr double kSharpTurnRadians = 0.785;
+// A touch-down count is right within this share of the requested count.
+constexpr double kTouchDownTolerance = 0.15;
 
 struct EvaluationOptions {
   double seconds = 3.0;  // Every content and style clip is cut to its first this many seconds.
   int limit = 0;         // Pairs to evaluate; 0 = one per validation clip.
   unsigned seed = 1;     // Which clip styles which.
   int requests_per_batch = 16;
+  bool contact_editing = true;  // Also run the contact-editing experiments (contact_editing_eval.h).
+  std::string pictures_dir;     // When set, a few transfers are drawn there (eval_pictures.h).
 };
 
 // One row of the table; sums until finish().
@@ -33,16 +38,28 @@ struct EvaluationRow {
   std::string experiment, method;
   bool has_trajectory = true;
   bool contacts_from_hip = false;  // Ct P/R against f_delta(h) of the output (the paper's *).
-  bool by_kind = false;            // A row of the second table: the style experiment by kind of motion.
+  // Which table the row is in: the paper's; the style experiment by kind of motion; or the
+  // style experiment on rigs of other proportions (proportions.h).
+  enum class Section { kMain, kByKind, kProportions };
+  Section section = Section::kMain;
   double xz_cm = 0, angle = 0, fmd = 0, style_accuracy = 0, contact_precision = 0, contact_recall = 0,
          foot_skating = 0;
   double posture_accuracy = 0;  // SA by the posture-only classifier (posture_classifier.h).
   // Per target style: {outputs, SA by the bundled classifier, SA by the posture classifier}.
   std::map<std::string, std::array<double, 3>> by_style;
+  // Per target style: the posture classifier's verdicts, and the outputs' movement spread
+  // (posture_spread_cm) summed, to tell a pose that did not change from a range that did not.
+  std::map<std::string, std::map<std::string, int>> posture_verdicts;
+  std::map<std::string, double> spread_by_style;
+  double spread_cm = 0;  // posture_spread_cm over every output.
   // XZ over the length of the requested path, in %, for requested paths of at least
   // kMinimumPathForPercent cm; and planted_foot_drift against the requested contacts.
   double path_error_percent = 0, planted_drift_cm = 0;
-  long samples = 0, path_samples = 0, drift_samples = 0;
+  // Against the requested contacts: touch-downs of the output over the request's (where it has
+  // two or more), and how many outputs are within kTouchDownTolerance of that count; the share of
+  // frames in flight of output and request, where the request is a run (kRunFlightFraction).
+  double touch_down_ratio = 0, touch_downs_within = 0, flight_output = 0, flight_requested = 0;
+  long samples = 0, path_samples = 0, drift_samples = 0, touch_down_samples = 0, flight_samples = 0;
 };
 
 struct EvaluationReport {
@@ -50,7 +67,10 @@ struct EvaluationReport {
   double data_foot_skating = 0;  // Of the content clips themselves.
   // How often each judge names the style of the real validation clips (cut as the contents).
   double real_accuracy = 0, real_posture_accuracy = 0;
+  std::map<std::string, double> real_spread_by_style;  // posture_spread_cm of the real clips.
   int real_clips = 0;
+  std::vector<ContactEditingRow> editing;  // Footstep insertion and switching legs.
+  std::vector<std::string> pictures;       // Files written to EvaluationOptions::pictures_dir.
   int pairs = 0;
   double seconds_taken = 0;
   std::string markdown() const;

@@ -43,6 +43,19 @@ std::vector<std::vector<float>> posture_statistics(const PoseFeatures& features)
   return out;
 }
 
+double posture_spread_cm(const PoseFeatures& features) {
+  double sum = 0;
+  long count = 0;
+  for (const auto& statistics : posture_statistics(features)) {
+    for (size_t i = 0; i < statistics.size(); ++i) {
+      if (i % 6 < 3) continue;  // The means.
+      sum += statistics[i];
+      ++count;
+    }
+  }
+  return count ? sum / count : 0.0;
+}
+
 PostureClassifier PostureClassifier::Train(const std::vector<std::vector<float>>& samples,
                                            const std::vector<int>& labels, int classes) {
   PostureClassifier c;

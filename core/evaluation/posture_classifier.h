@@ -18,6 +18,11 @@ constexpr int kPostureWindowStride = 30;
 // Empty when the clip is shorter than a window.
 std::vector<std::vector<float>> posture_statistics(const PoseFeatures& features);
 
+// How far the joints range about their mean pose: the standard deviations of
+// posture_statistics averaged over joints, axes and windows (cm); 0 for a clip shorter than a
+// window.
+double posture_spread_cm(const PoseFeatures& features);
+
 class PostureClassifier {
  public:
   // Multinomial logistic regression on standardised statistics, trained by full-batch
