@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cstdio>
 
 #include "test_support.h"
 
@@ -15,18 +15,19 @@ TEST(Filmstrip, DrawsEveryBoneOfEveryFrameInsideThePicture) {
   ASSERT_TRUE(analysis.ok()) << analysis.message();
   const std::string svg = filmstrip_svg("walk", {{"a", &analysis.value()}, {"b", &analysis.value()}}, 4);
 
-  const std::regex size("width=\"([0-9.]+)\" height=\"([0-9.]+)\"");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(svg, m, size));
-  const double width = std::stod(m[1]), height = std::stod(m[2]);
-  const std::regex line("<line x1=\"([-0-9.]+)\" y1=\"([-0-9.]+)\" x2=\"([-0-9.]+)\" y2=\"([-0-9.]+)\"");
+  double width = 0, height = 0;
+  ASSERT_EQ(std::sscanf(svg.c_str(), "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%lf\" height=\"%lf\"", &width, &height), 2);
   int lines = 0;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), line); it != std::sregex_iterator(); ++it, ++lines) {
-    for (int c = 1; c <= 4; c += 2) {
-      EXPECT_GE(std::stod((*it)[c]), 0.0);
-      EXPECT_LE(std::stod((*it)[c]), width);
-      EXPECT_GE(std::stod((*it)[c + 1]), 0.0);
-      EXPECT_LE(std::stod((*it)[c + 1]), height);
+  for (size_t at = svg.find("<line "); at != std::string::npos; at = svg.find("<line ", at + 1), ++lines) {
+    double x1, y1, x2, y2;
+    ASSERT_EQ(std::sscanf(svg.c_str() + at, "<line x1=\"%lf\" y1=\"%lf\" x2=\"%lf\" y2=\"%lf\"", &x1, &y1, &x2, &y2), 4);
+    for (double x : {x1, x2}) {
+      EXPECT_GE(x, 0.0);
+      EXPECT_LE(x, width);
+    }
+    for (double y : {y1, y2}) {
+      EXPECT_GE(y, 0.0);
+      EXPECT_LE(y, height);
     }
   }
   // Per view: a floor line and a bone per joint but the two roots (joint_Root, Hips).
