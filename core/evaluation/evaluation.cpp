@@ -148,18 +148,16 @@ class Table {
         r.drift_samples += 1;
       }
     }
+    // Prepared once for both of the engine's judges: f_delta's contacts and the classifier.
+    auto prepared = stylizer_.prepare({output, {}});
     ContactLabels from_hip;
-    if (!expect.contacts) {
-      auto h = stylizer_.hip_contacts({output, {}});
-      if (h.ok()) from_hip = h.value();
-    }
+    if (!expect.contacts && prepared.ok()) from_hip = stylizer_.hip_contacts(*prepared.value());
     const ContactLabels& truth = expect.contacts ? *expect.contacts : from_hip;
     if (truth.size() == m.contacts.size()) counts_[index] += count_contact_changes(m.contacts, truth);
     r.foot_skating += foot_skating(foot_tracks_above_floor(foot_joints_from_poses(m.poses, m.body)));
     auto [it, inserted] = velocities_[index].try_emplace(expect.style, joint_velocity_dimension());
     add_joint_velocities(m.features.values.data(), m.features.frames, &it->second);
-    auto style = stylizer_.classify_style({output, {}});
-    const bool recognised = style.ok() && style.value().predicted == expect.style;
+    const bool recognised = prepared.ok() && stylizer_.classify_style(*prepared.value()).predicted == expect.style;
     const int posture_verdict =
         posture_->classify(expect.body_scale == 1.0 ? m.features : positions_divided(m.features, expect.body_scale));
     const auto& labels = stylizer_.style_labels();

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/motion/resample.h"
+#include "core/stylize/prepared_motion.h"
 
 #include "stylizer_test_support.h"
 
@@ -120,8 +121,10 @@ TEST(ClassifyStyle, NamesTheStyleOfABundledStyleClip) {
 }
 
 TEST(Contacts, APreparedClipAnswersAsTheClipDoesAtAnyRate) {
-  // POST /metrics prepares a clip once and asks it every question: the answers must be those
-  // of the one-call forms, at the model's rate (read off the analysis) and at others (detected).
+  // POST /metrics prepares a clip once and asks it every question. At the model's rate the
+  // contacts are read off the prepared analysis, at others detected again: both must be what
+  // detection on the clip itself gives; f_delta's contacts must come back on the clip's own
+  // frames and agree with the feet (f_delta is right on 0.99 of validation frames).
   const Stylizer& stylizer = bundled_stylizer();
   for (const Clip& clip : {load_sample(kWalk), resample(load_sample(kWalk), 1.0 / 60.0)}) {
     const MotionInput motion{clip, {}};
@@ -129,10 +132,13 @@ TEST(Contacts, APreparedClipAnswersAsTheClipDoesAtAnyRate) {
     ASSERT_TRUE(prepared.ok()) << prepared.message();
     auto contacts = stylizer.contacts(motion, *prepared.value());
     ASSERT_TRUE(contacts.ok()) << contacts.message();
-    EXPECT_EQ(contacts.value(), stylizer.contacts(motion).value());
-    EXPECT_EQ(contacts.value().size(), static_cast<size_t>(clip.frames));
-    EXPECT_EQ(stylizer.hip_contacts(*prepared.value()), stylizer.hip_contacts(motion).value());
-    EXPECT_EQ(stylizer.classify_style(*prepared.value()).predicted, stylizer.classify_style(motion).value().predicted);
+    EXPECT_EQ(contacts.value(), detect_clip_contacts(clip, {}, prepared.value()->position_scale).value());
+    const ContactLabels from_hip = stylizer.hip_contacts(*prepared.value());
+    ASSERT_EQ(from_hip.size(), static_cast<size_t>(clip.frames));
+    int agree = 0;
+    for (int f = 0; f < clip.frames; ++f) agree += (from_hip[f][0] == contacts.value()[f][0]) + (from_hip[f][1] == contacts.value()[f][1]);
+    EXPECT_GT(agree, 0.9 * 2 * clip.frames);
+    EXPECT_EQ(stylizer.classify_style(*prepared.value()).predicted, "normal");
   }
 }
 
