@@ -23,9 +23,22 @@ class PostureMeasure {
   torch::Tensor position_mean_, position_std_;  // [1, 1, J, 3] each.
 };
 
+// Per statistic, how much it varies between performances of one thing: the pooled standard
+// deviation of `statistics` ([N, 2, J, 3]) within the groups given by `group` ([N] int64; windows
+// of one content, style and mirroring), floored at `floor_cm`. A style classifier on these
+// statistics reads a difference in about these units, whatever its scale in cm: the hands'
+// range differs by 10 cm where a lean differs by 2. -> [1, 2, J, 3].
+torch::Tensor within_group_spread(const torch::Tensor& statistics, const torch::Tensor& group,
+                                  double floor_cm = 1.0);
+
 // Mean absolute difference of two windows' posture statistics (from PostureMeasure), in units of
 // 10 cm, averaged over the windows whose `weight` ([B], 0 or 1) is 1; 0 if none is.
 torch::Tensor posture_loss(const torch::Tensor& statistics, const torch::Tensor& target_statistics,
                            const torch::Tensor& weight);
+
+// The same windows' mean squared difference, each statistic in its own unit (`units`, [1, 2, J,
+// 3], from within_group_spread): a diagonal Gaussian's negative log-likelihood, up to constants.
+torch::Tensor gaussian_posture_loss(const torch::Tensor& statistics, const torch::Tensor& target_statistics,
+                                    const torch::Tensor& weight, const torch::Tensor& units);
 
 }  // namespace motionstyle

@@ -21,7 +21,8 @@ const char* kUsage =
     "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
-    "                         [--spread-weight F] [--style-weight F] [--posture-weight F] [--foot-weight F]\n"
+    "                         [--spread-weight F] [--style-weight F] [--posture-weight F]\n"
+    "                         [--posture-gaussian] [--foot-weight F]\n"
     "                         [--timing-weight F] [--init FILE] [--checkpoint-every N]\n"
     "                         [--log-every N] [--autocast-bf16]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
@@ -35,7 +36,9 @@ const char* kUsage =
     "    against real (default 0);\n"
     "    --style-weight: the transfer net's L_style weight (default 0, as in the paper);\n"
     "    --posture-weight: its supervised posture loss against the real clip of the content in\n"
-    "    the target style (default 0); --foot-weight: its planted-foot loss, feet still where\n"
+    "    the target style (default 0); --posture-gaussian: that loss is the squared difference of each\n"
+    "    posture statistic in units of its spread between performances of one content and style\n"
+    "    (a Gaussian log-likelihood), instead of the mean absolute difference in cm; --foot-weight: its planted-foot loss, feet still where\n"
     "    f_delta(H) says they touch (default 0); --timing-weight: L_ctt's weight, f_delta(H)\n"
     "    against the timing source's contacts (default 0.5, the paper's). --init: a model\n"
     "    file to start from (fine-tuning) when there is no checkpoint to resume; steps count\n"
@@ -125,6 +128,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--spread-weight" && has_value) spread_weight = std::stod(args[++i]);
     else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
     else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
+    else if (a == "--posture-gaussian") transfer_weights.posture_gaussian = true;
     else if (a == "--foot-weight" && has_value) transfer_weights.foot = std::stod(args[++i]);
     else if (a == "--timing-weight" && has_value) transfer_weights.timing = std::stod(args[++i]);
     else if (a == "--init" && has_value) options.init_weights = args[++i];

@@ -1,5 +1,6 @@
 #include "core/train/transfer_trainer.h"
 
+#include <cstdio>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -35,6 +36,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     auto j = nlohmann::json::parse(nn::to_json(net_->options()));
     j["style_weight"] = weights_.style;
     j["posture_weight"] = weights_.posture;
+    j["posture_gaussian"] = weights_.posture_gaussian;
     j["foot_weight"] = weights_.foot;
     j["timing_weight"] = weights_.timing;
     return j.dump();
@@ -80,8 +82,12 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       // by changing the hip velocity (the manifold poses a run from running speed), which would
       // fight the path and timing losses; measured at 150 steps, H's error grew 35% without this.
       const torch::Tensor posed = frozen_->manifold()->decode(out.hip.detach(), out.latent);
+      const torch::Tensor posed_statistics = measure.statistics(posed);
+      const torch::Tensor target_statistics = measure.statistics(target.features).detach();
       const torch::Tensor posture =
-          posture_loss(measure.statistics(posed), measure.statistics(target.features).detach(), found);
+          weights_.posture_gaussian
+              ? gaussian_posture_loss(posed_statistics, target_statistics, found, posture_units(data))
+              : posture_loss(posed_statistics, target_statistics, found);
       if (weights_.posture > 0) total = total + weights_.posture * posture;
       losses.emplace_back("posture", posture.item<double>());
       const torch::Tensor foot = planted_foot_loss(foot_speed(data).speeds(posed), contact_probability(out.hip));
@@ -109,7 +115,9 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     // window of that pair (the floor: windows of one pair differ too).
     std::mt19937 rng(7);
     double posture_out = 0, posture_content = 0, posture_real = 0, posture_pairs = 0;
+    double gaussian_out = 0, gaussian_content = 0;  // gaussian_posture_loss of the same.
     const PostureMeasure& measure = posture_measure(data);
+    const torch::Tensor units = posture_units(data);
     for (size_t k = 0; k < batches.size(); ++k) {
       const WindowBatch& cb = batches[k];
       const WindowBatch& sb = batches[(k + batches.size() / 2) % batches.size()];
@@ -127,6 +135,8 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       const double matched = found.sum().item<double>();
       posture_out += 10.0 * posture_loss(measure.statistics(out.features), target_statistics, found).item<double>() * matched;
       posture_content += 10.0 * posture_loss(measure.statistics(c.features), target_statistics, found).item<double>() * matched;
+      gaussian_out += gaussian_posture_loss(measure.statistics(out.features), target_statistics, found, units).item<double>() * matched;
+      gaussian_content += gaussian_posture_loss(measure.statistics(c.features), target_statistics, found, units).item<double>() * matched;
       const auto [other, other_found] = data.sample_matching(rng, pair_requests(cb, sb, n), Split::kValidation);
       posture_real += 10.0 * posture_loss(measure.statistics(other.features), target_statistics, found * other_found).item<double>() * matched;
       posture_pairs += matched;
@@ -137,6 +147,8 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
                           {"posture_error_cm", posture_out / std::max(1.0, posture_pairs)},
                           {"posture_error_content_cm", posture_content / std::max(1.0, posture_pairs)},
                           {"posture_error_real_cm", posture_real / std::max(1.0, posture_pairs)},
+                          {"posture_gaussian", gaussian_out / std::max(1.0, posture_pairs)},
+                          {"posture_gaussian_content", gaussian_content / std::max(1.0, posture_pairs)},
                           {"pairs", pairs}}
         .dump();
   }
@@ -164,6 +176,25 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     return *posture_measure_;
   }
 
+  // within_group_spread of 2048 training windows, drawn the same way on every run and resume.
+  const torch::Tensor& posture_units(const TrainingSet& data) {
+    if (posture_units_.defined()) return posture_units_;
+    torch::NoGradGuard no_grad;
+    std::mt19937 rng(11);
+    std::vector<torch::Tensor> statistics, groups;
+    for (int k = 0; k < 64; ++k) {
+      const WindowBatch b = data.sample(rng, 32, Split::kTrain, 0.5);
+      statistics.push_back(posture_measure(data).statistics(b.features));
+      groups.push_back((b.styles * 1000 + b.contents) * 2 + b.mirrored.to(torch::kInt64));
+    }
+    posture_units_ = within_group_spread(torch::cat(statistics), torch::cat(groups));
+    const torch::Tensor means = posture_units_.select(1, 0), spreads = posture_units_.select(1, 1);
+    std::printf("posture units (cm): means %.2f-%.2f (median %.2f), spreads %.2f-%.2f (median %.2f)\n",
+                means.min().item<float>(), means.max().item<float>(), means.median().item<float>(),
+                spreads.min().item<float>(), spreads.max().item<float>(), spreads.median().item<float>());
+    return posture_units_;
+  }
+
   // [B, K, L] latent tokens -> [B, L, L] Gram matrix, averaged over the tokens.
   static torch::Tensor gram(const torch::Tensor& latent) {
     return torch::matmul(latent.transpose(1, 2), latent) / static_cast<double>(latent.size(1));
@@ -185,6 +216,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   std::shared_ptr<const nn::ModelBundle> frozen_;
   TransferLossWeights weights_;
   std::optional<PostureMeasure> posture_measure_;
+  torch::Tensor posture_units_;  // [1, 2, J, 3], built on first use.
   std::optional<FootSpeed> foot_speed_;  // Built on first use, from the data's statistics.
   torch::Tensor hip_scale_;
   int64_t step_ = 0;

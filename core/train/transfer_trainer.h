@@ -20,6 +20,11 @@ struct TransferLossWeights {
   // style s2) against a real window of c performed in s2 (the data is a grid of contents x
   // styles), compared by posture statistics (core/train/posture_loss.h).
   double posture = 0.0;
+  // The posture loss is the squared difference of each statistic in units of its spread between
+  // performances of one content and style (within_group_spread; a Gaussian's log-likelihood, as
+  // a classifier of style would weigh it), not the mean absolute difference in cm. L1 pushes every
+  // statistic equally, so it leaves the few large errors (a hand's range) for last.
+  bool posture_gaussian = false;
   // > 0 adds the planted-foot loss (core/train/foot_contact_loss.h) on the same decoded output:
   // feet still wherever f_delta(H) says they touch.
   double foot = 0.0;

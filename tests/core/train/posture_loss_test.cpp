@@ -34,5 +34,31 @@ TEST(PostureLoss, AveragesOverFoundWindowsInTensOfCm) {
   EXPECT_FLOAT_EQ(posture_loss(a, b, torch::zeros({2})).item<float>(), 0.f);
 }
 
+TEST(WithinGroupSpread, PoolsTheSpreadAboutEachGroupsOwnMean) {
+  // Two groups far apart (0 and 100 cm) whose members differ by +-3 cm: the spread between
+  // groups must not count. Pooled: 4 windows, 2 means, sum of squares 4 * 9 -> sqrt(36 / 2).
+  torch::Tensor s = torch::zeros({4, 2, kJoints, 3});
+  s[0].fill_(-3.f);
+  s[1].fill_(3.f);
+  s[2].fill_(97.f);
+  s[3].fill_(103.f);
+  s.select(3, 2).fill_(5.f);  // One axis never varies: floored.
+  const torch::Tensor units = within_group_spread(s, torch::tensor({7, 7, 2, 2}, torch::kInt64), 1.0);
+  EXPECT_EQ(units.sizes(), (std::vector<int64_t>{1, 2, kJoints, 3}));
+  EXPECT_NEAR(units[0][1][4][0].item<float>(), std::sqrt(18.f), 1e-5);
+  EXPECT_FLOAT_EQ(units[0][0][0][2].item<float>(), 1.f);
+}
+
+TEST(GaussianPostureLoss, SquaresEachStatisticInItsOwnUnit) {
+  const torch::Tensor a = torch::zeros({2, 2, kJoints, 3});
+  torch::Tensor b = torch::full({2, 2, kJoints, 3}, 4.f);
+  b[1].fill_(50.f);  // Not found: must not count.
+  torch::Tensor units = torch::full({1, 2, kJoints, 3}, 2.f);
+  const torch::Tensor found = torch::tensor({1.f, 0.f});
+  EXPECT_FLOAT_EQ(gaussian_posture_loss(a, b, found, units).item<float>(), 4.f);
+  units[0][0][0][0] = 4.f;  // One statistic of 126 in a unit twice as large: it counts a quarter.
+  EXPECT_NEAR(gaussian_posture_loss(a, b, found, units).item<float>(), 4.f - 3.f / 126.f, 1e-5);
+}
+
 }  // namespace
 }  // namespace motionstyle
