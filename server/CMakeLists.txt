@@ -26,6 +26,7 @@ add_library(motionstyle_server
   request_headers.cpp
   request_parsing.cpp
   service.cpp
+  startup_timeline.cpp
   static_site.cpp
 )
 target_link_libraries(motionstyle_server PUBLIC motionstyle_stylize nlohmann_json::nlohmann_json spdlog::spdlog)

@@ -32,6 +32,8 @@ constexpr size_t kMaxReadAhead = 1 << 20;
 // client has read the answer.
 constexpr auto kLingerTime = std::chrono::seconds(2);
 constexpr size_t kMaxLingerBytes = 4 << 20;  // A peer that sends more than this meanwhile is cut off.
+// Handler threads started with the server; more are started as requests wait for one.
+constexpr int kFirstHandlers = 4;
 
 Clock::time_point after_ms(int ms) { return Clock::now() + std::chrono::milliseconds(ms); }
 
@@ -83,12 +85,18 @@ struct HttpServer::Impl {
   uint64_t next_id = 1;
   std::unordered_map<int, std::unique_ptr<Connection>> connections;
 
-  std::mutex mutex;  // Guards tasks, completions and pool_stopping.
+  std::mutex mutex;  // Guards tasks, completions, pool_stopping and idle_handlers.
   std::condition_variable task_ready;
   std::deque<Task> tasks;
   std::deque<Completion> completions;
   bool pool_stopping = false;
+  int idle_handlers = 0;  // Handler threads waiting for a task.
+  // Grown by the event loop's thread only (and joined by the destructor once it has stopped), up
+  // to options.handler_threads: starting all of them would cost start-up ~0.1 s for threads an
+  // idle server never uses.
   std::vector<std::thread> pool;
+
+  void add_handler() { pool.emplace_back([this] { pool_work(); }); }
 
   void wake() {
     const uint64_t one = 1;
@@ -100,7 +108,9 @@ struct HttpServer::Impl {
       Task task;
       {
         std::unique_lock<std::mutex> lock(mutex);
+        ++idle_handlers;
         task_ready.wait(lock, [&] { return pool_stopping || !tasks.empty(); });
+        --idle_handlers;
         if (tasks.empty()) return;
         task = std::move(tasks.front());
         tasks.pop_front();
@@ -283,15 +293,17 @@ struct HttpServer::Impl {
     request.peer_closed = c.peer_closed;
     c.phase = Connection::Phase::kHandling;
     c.body_deadline_set = c.continue_sent = false;
-    bool queued = false;
+    bool queued = false, short_of_handlers = false;
     {
       std::lock_guard<std::mutex> lock(mutex);
       if (static_cast<int>(tasks.size()) < options.max_waiting_requests) {
         tasks.push_back({c.fd, c.id, std::move(request)});
         queued = true;
+        short_of_handlers = idle_handlers < static_cast<int>(tasks.size());
       }
     }
     if (queued) {
+      if (short_of_handlers && static_cast<int>(pool.size()) < std::max(1, options.handler_threads)) add_handler();
       task_ready.notify_one();
     } else {
       respond(c, on_error(request, {ErrorKind::kOverloaded, "the server is at capacity; retry later"}));
@@ -471,7 +483,7 @@ HttpServer::HttpServer(const HttpServerOptions& options, HttpHandler handler, Ht
   ev.events = EPOLLIN;
   ev.data.fd = impl_->wake_fd;
   epoll_ctl(impl_->epoll_fd, EPOLL_CTL_ADD, impl_->wake_fd, &ev);
-  for (int i = 0; i < std::max(1, options.handler_threads); ++i) impl_->pool.emplace_back([this] { impl_->pool_work(); });
+  for (int i = 0; i < std::min(std::max(1, options.handler_threads), kFirstHandlers); ++i) impl_->add_handler();
 }
 
 HttpServer::~HttpServer() {

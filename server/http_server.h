@@ -27,7 +27,8 @@ struct HttpServerOptions {
   int body_timeout_ms = 60000;        // From the end of the headers to the end of the body; then 408.
   int keep_alive_timeout_ms = 2000;   // An idle connection between requests is closed after this.
   int write_timeout_ms = 60000;       // A peer that does not read its answer is dropped after this.
-  int handler_threads = 64;           // Requests handled at once (handlers wait on the batcher).
+  int handler_threads = 64;           // Requests handled at once (handlers wait on the batcher);
+                                      // the threads are started as requests need them.
   int max_waiting_requests = 1024;    // Whole requests waiting for a handler thread; beyond: 503.
   int max_connections = 4096;         // Open connections; beyond, new ones get 503 and are closed.
   int backlog = 1024;                 // The listen queue (connections the kernel holds for accept).

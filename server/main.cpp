@@ -20,6 +20,7 @@
 #include "core/nn/threads.h"
 #include "server/config.h"
 #include "server/service.h"
+#include "server/startup_timeline.h"
 
 namespace {
 
@@ -41,6 +42,7 @@ void raise_open_file_limit() {
 int main(int argc, char** argv) {
   using namespace motionstyle;
   using namespace motionstyle::server;
+  StartupTimeline startup;
   // glibc gives each thread that allocates an arena of its own (up to 8 per core); with one
   // thread per connection that is memory that grows with the number of connections seen.
   mallopt(M_ARENA_MAX, 2);
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
     std::cerr << "motionstyle-server: " << stylizer.message() << "\n";
     return 1;
   }
+  startup.mark("models");
   raise_open_file_limit();
   ServiceOptions service_options = c.service;
   if (auto site = StaticSite::Load(c.web_dir); site.ok()) {
@@ -72,7 +75,9 @@ int main(int argc, char** argv) {
     };
     spdlog::info("\"message\":{}", quoted("no page to serve at GET / (" + site.message() + "): the API alone"));
   }
+  startup.mark("site");
   Service service(stylizer.value(), c.batcher, service_options);
+  startup.mark("workers");
   const std::unique_ptr<HttpServer> http = make_http_server(service);
   const int port = http->bind(c.host, c.port);
   if (port < 0) {
@@ -83,6 +88,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   // Connections are accepted (and queue in the kernel's backlog) from here on, while warming up.
   std::thread server([&] { http->run(); });
+  startup.mark("listen");
   // Ready only once a real request has gone through every network.
   const std::string warm_clip = (std::filesystem::path(c.models) / "styles" / (stylizer.value()->style_names().front() + ".bvh")).string();
   auto clip = read_bvh_file(warm_clip);
@@ -93,11 +99,12 @@ int main(int argc, char** argv) {
     server.join();
     return 1;
   }
+  startup.mark("warm_up");
   std::cout << "listening on http://" << c.host << ":" << port << " (" << c.batcher.workers << " workers x "
             << c.intra_op_threads << " threads, max batch " << c.batcher.max_batch << " windows, "
             << nn::precision_name(stylizer.value()->options().precision) << ")" << std::endl;
-  spdlog::info("\"message\":\"ready\",\"port\":{},\"precision\":\"{}\"", port,
-               nn::precision_name(stylizer.value()->options().precision));
+  spdlog::info("\"message\":\"ready\",\"port\":{},\"precision\":\"{}\",\"startup\":{}", port,
+               nn::precision_name(stylizer.value()->options().precision), startup.json());
   while (!stop_requested) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   // Drain: no new connections; every request whose bytes have arrived is answered.
   service.set_ready(false);

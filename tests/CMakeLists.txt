@@ -75,6 +75,7 @@ add_executable(motionstyle_server_tests
   server/deployment_test.cpp
   server/fuzz_corpus_test.cpp
   server/hardening_test.cpp
+  server/http_server_test.cpp
   server/http_parser_test.cpp
   server/request_parsing_test.cpp
   server/round_trip_test.cpp

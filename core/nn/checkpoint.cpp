@@ -136,29 +136,43 @@ Status save_checkpoint(const std::string& path, const CheckpointInfo& info,
   return Status::Ok();
 }
 
+Result<CheckpointFile> read_checkpoint(const std::string& path) {
+  CheckpointFile file;
+  file.path = path;
+  std::string header;
+  if (Status s = read_parts(path, &header, &file.weights); !s.ok()) return s;
+  auto info = parse_header(header, path);
+  if (!info.ok()) return info.status();
+  file.info = std::move(info.value());
+  return file;
+}
+
 Result<CheckpointInfo> read_checkpoint_info(const std::string& path) {
-  std::string header, weights;
-  if (Status s = read_parts(path, &header, &weights); !s.ok()) return s;
-  return parse_header(header, path);
+  auto file = read_checkpoint(path);
+  if (!file.ok()) return file.status();
+  return std::move(file.value().info);
 }
 
 Status load_checkpoint_weights(const std::string& path, const std::string& expected_tag,
                                torch::nn::Module& module) {
-  std::string header, weights;
-  if (Status s = read_parts(path, &header, &weights); !s.ok()) return s;
-  auto info = parse_header(header, path);
-  if (!info.ok()) return info.status();
-  if (info.value().tag != expected_tag) {
-    return Status::Error(path + " holds a " + info.value().tag + " model, not a " + expected_tag);
+  auto file = read_checkpoint(path);
+  if (!file.ok()) return file.status();
+  return load_checkpoint_weights(file.value(), expected_tag, module);
+}
+
+Status load_checkpoint_weights(const CheckpointFile& file, const std::string& expected_tag,
+                               torch::nn::Module& module) {
+  const std::string& path = file.path;
+  if (file.info.tag != expected_tag) {
+    return Status::Error(path + " holds a " + file.info.tag + " model, not a " + expected_tag);
   }
   // libtorch's Module::load replaces tensors whatever their shape, so check the shapes here.
   std::map<std::string, std::vector<int64_t>> expected;
   for (const auto& p : module.named_parameters()) expected[p.key()] = p.value().sizes().vec();
   for (const auto& b : module.named_buffers()) expected[b.key()] = b.value().sizes().vec();
   try {
-    std::istringstream stream(weights);
     torch::serialize::InputArchive archive;
-    archive.load_from(stream);
+    archive.load_from(file.weights.data(), file.weights.size());
     module.load(archive);
     const auto check = [&](const std::string& name, const torch::Tensor& t) {
       if (t.sizes().vec() != expected[name]) {

@@ -36,6 +36,15 @@ struct CheckpointInfo {
 Status save_checkpoint(const std::string& path, const CheckpointInfo& info,
                        const torch::nn::Module& module);
 
+// A model file read into memory and checked (magic, format version, checksum of the whole
+// file), its header parsed: read once, then both described and loaded.
+struct CheckpointFile {
+  std::string path;
+  CheckpointInfo info;
+  std::string weights;  // The serialised weights, as stored.
+};
+Result<CheckpointFile> read_checkpoint(const std::string& path);
+
 // Reads and checks the header only: magic, format version, checksum of the whole file.
 Result<CheckpointInfo> read_checkpoint_info(const std::string& path);
 
@@ -43,6 +52,9 @@ Result<CheckpointInfo> read_checkpoint_info(const std::string& path);
 // `expected_tag` guards against loading, say, a manifold file as a contact net. On failure the
 // module's weights are unspecified: load into a freshly built module and drop it on error.
 Status load_checkpoint_weights(const std::string& path, const std::string& expected_tag,
+                               torch::nn::Module& module);
+// The same from a file already read.
+Status load_checkpoint_weights(const CheckpointFile& file, const std::string& expected_tag,
                                torch::nn::Module& module);
 
 }  // namespace motionstyle::nn

@@ -1,6 +1,7 @@
 #include "core/nn/model_bundle.h"
 
 #include <filesystem>
+#include <future>
 
 #include "core/nn/model_options.h"
 
@@ -23,6 +24,27 @@ Status check_fits(const CheckpointInfo& first, const CheckpointInfo& other, cons
   return Status::Ok();
 }
 
+// One model file read, checked and loaded into a network built from its hyper-parameters.
+template <typename Net, typename ReadOptions>
+Status load_network(const std::string& path, const std::string& tag, ReadOptions read_options, Net* net,
+                    CheckpointInfo* info) {
+  auto file = read_checkpoint(path);
+  if (!file.ok()) return file.status();
+  if (file.value().info.tag != tag) {
+    return Status::Error(path + " holds a " + file.value().info.tag + " model, not a " + tag);
+  }
+  if (file.value().info.joints != feature_joint_names()) {
+    return Status::Error(path + " was built for another skeleton than this build's model skeleton");
+  }
+  auto options = read_options(file.value().info.hyper_parameters);
+  if (!options.ok()) return Status::Error(path + ": " + options.message());
+  *net = Net(options.value());
+  if (Status s = load_checkpoint_weights(file.value(), tag, **net); !s.ok()) return s;
+  (*net)->eval();
+  *info = std::move(file.value().info);
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<std::shared_ptr<const ModelBundle>> ModelBundle::Load(const std::string& directory) {
@@ -30,61 +52,45 @@ Result<std::shared_ptr<const ModelBundle>> ModelBundle::Load(const std::string& 
   const auto path_of = [&](const std::string& tag) {
     return (std::filesystem::path(directory) / (tag + ".ckpt")).string();
   };
-  for (const std::string tag : {"contact_net", "manifold", "style_classifier"}) {
-    const std::string path = path_of(tag);
-    auto info = read_checkpoint_info(path);
-    if (!info.ok()) return info.status();
-    if (info.value().tag != tag) {
-      return Status::Error(path + " holds a " + info.value().tag + " model, not a " + tag);
+  const std::string transfer_path = path_of("transfer_net");
+  const bool has_transfer_net = std::filesystem::exists(transfer_path);
+  // Loading is most of a server's start-up: the two largest networks each take a thread, with a
+  // small one each (about a million parameters a side).
+  CheckpointInfo contact_info, manifold_info, classifier_info, transfer_info;
+  auto manifold_side = std::async(std::launch::async, [&] {
+    if (Status s = load_network(path_of("contact_net"), "contact_net", contact_net_options_from_json,
+                                &bundle->contact_net_, &contact_info);
+        !s.ok()) {
+      return s;
     }
-    if (info.value().joints != feature_joint_names()) {
-      return Status::Error(path + " was built for another skeleton than this build's model skeleton");
-    }
-    if (!bundle->infos_.empty()) {
-      if (Status s = check_fits(bundle->infos_.front(), info.value(), path); !s.ok()) return s;
-    }
-    bundle->infos_.push_back(info.value());
+    return load_network(path_of("manifold"), "manifold", manifold_options_from_json, &bundle->manifold_, &manifold_info);
+  });
+  Status this_side = load_network(path_of("style_classifier"), "style_classifier", style_classifier_options_from_json,
+                                  &bundle->style_classifier_, &classifier_info);
+  if (this_side.ok() && has_transfer_net) {
+    this_side = load_network(transfer_path, "transfer_net", transfer_net_options_from_json, &bundle->transfer_net_,
+                             &transfer_info);
   }
-  bundle->info_ = bundle->infos_.front();
-  const int64_t feature_dim = static_cast<int64_t>(bundle->info_.features.dimension());
+  if (Status s = manifold_side.get(); !s.ok()) return s;
+  if (!this_side.ok()) return this_side;
 
-  auto contact_options = contact_net_options_from_json(bundle->infos_[0].hyper_parameters);
-  if (!contact_options.ok()) return Status::Error(path_of("contact_net") + ": " + contact_options.message());
-  bundle->contact_net_ = ContactNet(contact_options.value());
-
-  auto manifold_options = manifold_options_from_json(bundle->infos_[1].hyper_parameters);
-  if (!manifold_options.ok()) return Status::Error(path_of("manifold") + ": " + manifold_options.message());
-  if (manifold_options.value().feature_dim != feature_dim) {
+  bundle->infos_ = {contact_info, manifold_info, classifier_info};
+  if (has_transfer_net) bundle->infos_.push_back(transfer_info);
+  bundle->info_ = contact_info;
+  const std::vector<std::string> paths{path_of("contact_net"), path_of("manifold"), path_of("style_classifier"), transfer_path};
+  for (size_t i = 1; i < bundle->infos_.size(); ++i) {
+    if (Status s = check_fits(bundle->info_, bundle->infos_[i], paths[i]); !s.ok()) return s;
+  }
+  const nn::ManifoldOptions& manifold = bundle->manifold_->options();
+  if (manifold.feature_dim != static_cast<int64_t>(bundle->info_.features.dimension())) {
     return Status::Error(path_of("manifold") + ": its feature size does not match the statistics");
   }
-  bundle->manifold_ = Manifold(manifold_options.value());
-
-  auto classifier_options = style_classifier_options_from_json(bundle->infos_[2].hyper_parameters);
-  if (!classifier_options.ok()) return Status::Error(path_of("style_classifier") + ": " + classifier_options.message());
-  bundle->style_classifier_ = StyleClassifier(classifier_options.value());
-
-  if (Status s = load_checkpoint_weights(path_of("contact_net"), "contact_net", *bundle->contact_net_); !s.ok()) return s;
-  if (Status s = load_checkpoint_weights(path_of("manifold"), "manifold", *bundle->manifold_); !s.ok()) return s;
-  if (Status s = load_checkpoint_weights(path_of("style_classifier"), "style_classifier", *bundle->style_classifier_); !s.ok()) return s;
-  const std::string transfer_path = path_of("transfer_net");
-  if (std::filesystem::exists(transfer_path)) {
-    auto info = read_checkpoint_info(transfer_path);
-    if (!info.ok()) return info.status();
-    if (Status s = check_fits(bundle->info_, info.value(), transfer_path); !s.ok()) return s;
-    auto options = transfer_net_options_from_json(info.value().hyper_parameters);
-    if (!options.ok()) return Status::Error(transfer_path + ": " + options.message());
-    if (options.value().latent_tokens != manifold_options.value().latent_tokens ||
-        options.value().latent_dim != manifold_options.value().latent_dim) {
+  if (has_transfer_net) {
+    const nn::TransferNetOptions& transfer = bundle->transfer_net_->options();
+    if (transfer.latent_tokens != manifold.latent_tokens || transfer.latent_dim != manifold.latent_dim) {
       return Status::Error(transfer_path + ": its latent does not match the manifold's");
     }
-    bundle->transfer_net_ = TransferNet(options.value());
-    if (Status s = load_checkpoint_weights(transfer_path, "transfer_net", *bundle->transfer_net_); !s.ok()) return s;
-    bundle->transfer_net_->eval();
-    bundle->infos_.push_back(info.value());
   }
-  bundle->contact_net_->eval();
-  bundle->manifold_->eval();
-  bundle->style_classifier_->eval();
   return std::shared_ptr<const ModelBundle>(std::move(bundle));
 }
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "core/motion/bvh.h"
 #include "core/motion/message_text.h"
@@ -14,6 +16,16 @@
 
 namespace motionstyle {
 namespace {
+
+// work(i) for every i in [0, n), shared between this thread and one other.
+template <typename Work>
+void run_on_two_threads(size_t n, const Work& work) {
+  std::thread other([&] {
+    for (size_t i = 1; i < n; i += 2) work(i);
+  });
+  for (size_t i = 0; i < n; i += 2) work(i);
+  other.join();
+}
 
 // One output of the transfer network's pipeline: which content, which codes to mix toward,
 // which hip to decode with.
@@ -115,19 +127,35 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
   }
   if (files.empty()) return Status::Error(style_dir.string() + " holds no style clips (*.bvh)");
   std::sort(files.begin(), files.end());
-  torch::InferenceMode inference;
-  for (const auto& file : files) {
-    auto clip = read_bvh_file(file.string());
-    if (!clip.ok()) return Status::Error(file.string() + ": " + clip.message());
-    if (impl->scaling.reference_body_height == 0) {
-      auto height = body_height(*clip.value().skeleton);
-      if (!height.ok()) return Status::Error(file.string() + ": " + height.message());
-      impl->scaling.reference_body_height = height.value();
+  // Read, prepared and encoded two at a time: a server's start-up waits on this.
+  std::vector<std::optional<Clip>> clips(files.size());
+  std::vector<std::optional<NamedStyle>> styles(files.size());
+  std::vector<Status> errors(files.size(), Status::Ok());
+  run_on_two_threads(files.size(), [&](size_t i) {
+    auto clip = read_bvh_file(files[i].string());
+    if (!clip.ok()) errors[i] = Status::Error(files[i].string() + ": " + clip.message());
+    else clips[i] = std::move(clip).value();
+  });
+  for (const Status& error : errors) {
+    if (!error.ok()) return error;
+  }
+  auto height = body_height(*clips.front()->skeleton);
+  if (!height.ok()) return Status::Error(files.front().string() + ": " + height.message());
+  impl->scaling.reference_body_height = height.value();
+  run_on_two_threads(files.size(), [&](size_t i) {
+    torch::InferenceMode inference;
+    try {
+      auto motion = impl->prepare({*clips[i], {}});
+      if (!motion.ok()) errors[i] = Status::Error(files[i].string() + ": " + motion.message());
+      else styles[i] = NamedStyle{motion.value(), impl->encode({motion.value().get()})[0]};
+    } catch (const std::exception& e) {  // Not to escape the other thread; libtorch's first line.
+      const std::string what = e.what();
+      errors[i] = Status::Error(files[i].string() + ": " + what.substr(0, what.find('\n')));
     }
-    auto motion = impl->prepare({clip.value(), {}});
-    if (!motion.ok()) return Status::Error(file.string() + ": " + motion.message());
-    NamedStyle style{motion.value(), impl->encode({motion.value().get()})[0]};
-    impl->styles.emplace(file.stem().string(), std::move(style));
+  });
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (!errors[i].ok()) return errors[i];
+    impl->styles.emplace(files[i].stem().string(), std::move(*styles[i]));
   }
   return std::shared_ptr<const Stylizer>(new Stylizer(std::move(impl)));
 }
