@@ -4,7 +4,9 @@
 // under bf16 autocast (bf16:1, core/nn/precision.h). Run: scripts/bench.sh
 #include <benchmark/benchmark.h>
 
+#include "core/nn/allocator.h"
 #include "core/nn/contact_net.h"
+#include "core/nn/inference_transformer.h"
 #include "core/nn/manifold.h"
 #include "core/nn/precision.h"
 #include "core/nn/style_classifier.h"
@@ -70,7 +72,7 @@ void report(benchmark::State& state, double flops_per_window) {
 }
 
 void setup() {
-  static const bool done = [] { configure_threads(1); return true; }();
+  static const bool done = [] { configure_allocator(); configure_threads(1); return true; }();
   (void)done;
 }
 
@@ -159,6 +161,26 @@ void BM_TransferNet(benchmark::State& state) {
   report(state, transfer_flops(net->options()));
 }
 BENCHMARK(BM_TransferNet)->ArgsProduct({{1, 8, 16, 32}, {0, 1}})->ArgNames({"batch", "bf16"})->Unit(benchmark::kMillisecond);
+
+// The manifold's decoder layers alone (d 128, 4 heads, ff 256, 3 layers; 60 queries over 4
+// latent tokens), through libtorch's modules (ours:0) and through run_decoder (ours:1, what
+// the models run in eval mode): the gain of the inference path, in one run.
+void BM_DecoderLayers(benchmark::State& state) {
+  setup();
+  torch::InferenceMode guard;
+  const ScopedBf16Autocast precision(state.range(1) == 1);
+  const ManifoldOptions o;
+  torch::nn::TransformerDecoder decoder = transformer_decoder(o.model_dim, o.heads, o.feedforward, 0.0, o.decoder_layers);
+  decoder->eval();
+  const torch::Tensor queries = torch::randn({kFrames, state.range(0), o.model_dim});
+  const torch::Tensor memory = torch::randn({o.latent_tokens, state.range(0), o.model_dim});
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(state.range(2) == 1 ? run_decoder(decoder, queries, memory) : decoder->forward(queries, memory));
+  }
+  report(state, o.decoder_layers * (encoder_layer_flops(kFrames, o.model_dim, o.feedforward) +
+                                    attention_flops(kFrames, o.latent_tokens, o.model_dim)));
+}
+BENCHMARK(BM_DecoderLayers)->ArgsProduct({{1, 8, 16}, {0, 1}, {0, 1}})->ArgNames({"batch", "bf16", "ours"})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace motionstyle::nn

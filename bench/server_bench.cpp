@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "core/motion/bvh.h"
+#include "core/nn/allocator.h"
 #include "core/nn/threads.h"
 #include "server/service.h"
 
@@ -130,6 +131,7 @@ int main(int argc, char** argv) {
     if (a == "--requests") requests = std::stol(argv[i + 1]);
   }
   const std::string root = MOTIONSTYLE_SOURCE_DIR;
+  nn::configure_allocator();
   nn::configure_threads(1);
   spdlog::set_level(spdlog::level::warn);  // One log line per request would measure the terminal.
   auto stylizer = Stylizer::Load(root + "/models/default");

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/motion/bvh.h"
+#include "core/nn/allocator.h"
 #include "core/nn/threads.h"
 #include "core/stylize/stylizer.h"
 
@@ -14,6 +15,7 @@ namespace {
 
 const Stylizer& stylizer() {
   static const std::shared_ptr<const Stylizer> kStylizer = [] {
+    nn::configure_allocator();
     nn::configure_threads(1);
     auto s = Stylizer::Load(std::string(MOTIONSTYLE_SOURCE_DIR) + "/models/default");
     if (!s.ok()) throw std::runtime_error(s.message());

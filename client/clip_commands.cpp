@@ -12,6 +12,7 @@
 #include "client/server_pool.h"
 #include "core/motion/bvh.h"
 #include "core/motion/text_file.h"
+#include "core/nn/allocator.h"
 #include "core/nn/threads.h"
 #include "core/stylize/quality_report.h"
 #include "core/stylize/stylizer.h"
@@ -102,6 +103,7 @@ std::optional<Runner> open_runner(const std::string& command, Arguments& a) {
   if (!options.ok()) return fail(command, options.message()), std::nullopt;
   r.options = options.value();
   if (a.has("--local")) {
+    nn::configure_allocator();
     nn::configure_threads(threads);
     auto stylizer = Stylizer::Load(a.get("--models", "models/default"));
     if (!stylizer.ok()) return fail(command, stylizer.message()), std::nullopt;

@@ -44,6 +44,8 @@ add_library(motionstyle_core
   nn/checkpoint.cpp
   nn/contact_net.cpp
   nn/hip_path.cpp
+  nn/allocator.cpp
+  nn/inference_transformer.cpp
   nn/layers.cpp
   nn/manifold.cpp
   nn/model_bundle.cpp

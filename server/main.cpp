@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "core/motion/bvh.h"
+#include "core/nn/allocator.h"
 #include "core/nn/threads.h"
 #include "server/config.h"
 #include "server/service.h"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   }
   const ServerConfig& c = config.value();
   spdlog::set_pattern(R"({"time":"%Y-%m-%dT%H:%M:%S.%fZ","level":"%l",%v})", spdlog::pattern_time_type::utc);
+  nn::configure_allocator();
   nn::configure_threads(c.intra_op_threads);
 
   StylizerOptions engine;

@@ -39,6 +39,7 @@ gtest_discover_tests(motionstyle_tests DISCOVERY_TIMEOUT 60)
 add_executable(motionstyle_nn_tests
   core/nn/bundled_models_test.cpp
   core/nn/checkpoint_test.cpp
+  core/nn/inference_transformer_test.cpp
   core/nn/model_bundle_test.cpp
   core/nn/precision_test.cpp
   core/train/posture_loss_test.cpp

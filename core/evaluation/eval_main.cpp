@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/nn/allocator.h"
 #include "core/nn/threads.h"
 #include "core/evaluation/evaluation.h"
 
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
     std::cerr << kUsage;
     return 2;
   }
+  nn::configure_allocator();
   nn::configure_threads(threads);
   auto index = index_dataset(data);
   if (!index.ok()) {

@@ -1,5 +1,7 @@
 #include "core/nn/manifold.h"
 
+#include "core/nn/inference_transformer.h"
+
 namespace motionstyle::nn {
 
 ManifoldImpl::ManifoldImpl(const ManifoldOptions& o) : options_(o) {
@@ -23,7 +25,7 @@ ManifoldImpl::ManifoldImpl(const ManifoldOptions& o) : options_(o) {
 LatentDistribution ManifoldImpl::encode(const torch::Tensor& features, const torch::Tensor& hip) {
   // [B, T, F + 4] -> [T, B, D]
   torch::Tensor x = encoder_input_(torch::cat({features, hip}, 2)).transpose(0, 1);
-  x = encoder_(positions_(x));
+  x = is_training() ? encoder_(positions_(x)) : run_encoder(encoder_, positions_(x));
   // Pool time into K tokens: [T, B, D] -> [B, D, T] -> [B, D, K] -> [B, K, D]
   const torch::Tensor tokens =
       torch::adaptive_avg_pool1d(x.permute({1, 2, 0}), options_.latent_tokens).transpose(1, 2);
@@ -33,7 +35,8 @@ LatentDistribution ManifoldImpl::encode(const torch::Tensor& features, const tor
 torch::Tensor ManifoldImpl::decode(const torch::Tensor& hip, const torch::Tensor& latent) {
   const torch::Tensor queries = positions_(hip_embedding_(hip).transpose(0, 1));         // [T, B, D]
   const torch::Tensor memory = latent_embedding_(latent).transpose(0, 1) + latent_positions_;  // [K, B, D]
-  return output_(decoder_(queries, memory)).transpose(0, 1);
+  const torch::Tensor decoded = is_training() ? decoder_(queries, memory) : run_decoder(decoder_, queries, memory);
+  return output_(decoded).transpose(0, 1);
 }
 
 torch::Tensor kl_divergence(const LatentDistribution& p) {

@@ -1,5 +1,7 @@
 #include "core/nn/transfer_net.h"
 
+#include "core/nn/inference_transformer.h"
+
 namespace motionstyle::nn {
 namespace {
 
@@ -57,7 +59,8 @@ TransferOutput TransferNetImpl::decode(const TransferCodes& codes, int64_t frame
   x = torch::nn::functional::interpolate(
       x, torch::nn::functional::InterpolateFuncOptions().size(std::vector<int64_t>{frames})
              .mode(torch::kLinear).align_corners(false));                 // [B, D, T]
-  x = transformer_(positions_(x.permute({2, 0, 1})));                      // [T, B, D]
+  x = positions_(x.permute({2, 0, 1}));                                    // [T, B, D]
+  x = is_training() ? transformer_(x) : run_encoder(transformer_, x);
   TransferOutput out;
   out.hip = hip_head_(x).transpose(0, 1);                                  // [B, T, 4]
   const torch::Tensor tokens =
