@@ -9,6 +9,7 @@
 
 #include "core/train/feature_cache.h"
 #include "core/nn/model_bundle.h"
+#include "core/nn/allocator.h"
 #include "core/nn/threads.h"
 #include "core/train/model_report.h"
 #include "core/train/model_trainers.h"
@@ -22,7 +23,7 @@ const char* kUsage =
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
     "                         [--spread-weight F] [--style-weight F] [--posture-weight F]\n"
-    "                         [--posture-gaussian] [--foot-weight F]\n"
+    "                         [--posture-gaussian] [--bounce-from-style] [--foot-weight F]\n"
     "                         [--timing-weight F] [--init FILE] [--checkpoint-every N]\n"
     "                         [--log-every N] [--autocast-bf16]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
@@ -38,7 +39,9 @@ const char* kUsage =
     "    --posture-weight: its supervised posture loss against the real clip of the content in\n"
     "    the target style (default 0); --posture-gaussian: that loss is the squared difference of each\n"
     "    posture statistic in units of its spread between performances of one content and style\n"
-    "    (a Gaussian log-likelihood), instead of the mean absolute difference in cm; --foot-weight: its planted-foot loss, feet still where\n"
+    "    (a Gaussian log-likelihood), instead of the mean absolute difference in cm;\n"
+    "    --bounce-from-style: the hip's vertical velocity is the style's (the posture loss\n"
+    "    reaches it; H is held to the content's h on the ground channels only); --foot-weight: its planted-foot loss, feet still where\n"
     "    f_delta(H) says they touch (default 0); --timing-weight: L_ctt's weight, f_delta(H)\n"
     "    against the timing source's contacts (default 0.5, the paper's). --init: a model\n"
     "    file to start from (fine-tuning) when there is no checkpoint to resume; steps count\n"
@@ -129,6 +132,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
     else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
     else if (a == "--posture-gaussian") transfer_weights.posture_gaussian = true;
+    else if (a == "--bounce-from-style") transfer_weights.bounce_from_style = true;
     else if (a == "--foot-weight" && has_value) transfer_weights.foot = std::stod(args[++i]);
     else if (a == "--timing-weight" && has_value) transfer_weights.timing = std::stod(args[++i]);
     else if (a == "--init" && has_value) options.init_weights = args[++i];
@@ -144,6 +148,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     std::cerr << "motionstyle-train " << model << ": --cache FILE is required\n" << kUsage;
     return 2;
   }
+  nn::configure_allocator();
   nn::configure_threads(threads);
   auto cache = load_feature_cache(cache_path);
   if (!cache.ok()) {
@@ -208,6 +213,7 @@ int run_report(const std::vector<std::string>& args) {
       return 2;
     }
   }
+  nn::configure_allocator();
   nn::configure_threads(1);
   auto models = nn::ModelBundle::Load(models_dir);
   if (!models.ok()) {

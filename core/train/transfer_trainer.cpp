@@ -37,6 +37,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["style_weight"] = weights_.style;
     j["posture_weight"] = weights_.posture;
     j["posture_gaussian"] = weights_.posture_gaussian;
+    j["bounce_from_style"] = weights_.bounce_from_style;
     j["foot_weight"] = weights_.foot;
     j["timing_weight"] = weights_.timing;
     return j.dump();
@@ -67,7 +68,10 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     const torch::Tensor path_error =
         (nn::project_hip_path(out.hip * hip_scale_) - nn::project_hip_path(c.hip * hip_scale_)) / 10.0;
     torch::Tensor tj = 0.2 * path_error.pow(2).mean();
-    if (!timing_from_style) tj = tj + (out.hip - c.hip).pow(2).mean();
+    if (!timing_from_style) {
+      const torch::Tensor hip_error = (out.hip - c.hip).pow(2);
+      tj = tj + (weights_.bounce_from_style ? hip_error.index_select(2, ground_channels_) : hip_error).mean();
+    }
     // Contact timing through the frozen f_delta.
     const torch::Tensor ctt = (contact_probability(out.hip) - contact_probability(timing_source.hip)).pow(2).mean();
     torch::Tensor total = rec + 0.5 * cyc + 0.5 * tj + weights_.timing * ctt;
@@ -81,7 +85,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       // Posture is the latent's to carry: decoded from a fixed H, this loss cannot buy posture
       // by changing the hip velocity (the manifold poses a run from running speed), which would
       // fight the path and timing losses; measured at 150 steps, H's error grew 35% without this.
-      const torch::Tensor posed = frozen_->manifold()->decode(out.hip.detach(), out.latent);
+      const torch::Tensor posed = frozen_->manifold()->decode(posture_hip(out.hip), out.latent);
       const torch::Tensor posed_statistics = measure.statistics(posed);
       const torch::Tensor target_statistics = measure.statistics(target.features).detach();
       const torch::Tensor posture =
@@ -171,6 +175,14 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     return *foot_speed_;
   }
 
+  // H as the posture loss sees it: detached, but for its vertical channel with bounce_from_style.
+  torch::Tensor posture_hip(const torch::Tensor& hip) const {
+    if (!weights_.bounce_from_style) return hip.detach();
+    const torch::Tensor vertical = torch::zeros({1, 1, hip.size(2)});
+    vertical[0][0][1] = 1.0;
+    return hip.detach() * (1 - vertical) + hip * vertical;
+  }
+
   const PostureMeasure& posture_measure(const TrainingSet& data) {
     if (!posture_measure_) posture_measure_.emplace(data.feature_stats());
     return *posture_measure_;
@@ -219,6 +231,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   torch::Tensor posture_units_;  // [1, 2, J, 3], built on first use.
   std::optional<FootSpeed> foot_speed_;  // Built on first use, from the data's statistics.
   torch::Tensor hip_scale_;
+  const torch::Tensor ground_channels_ = torch::tensor({0, 2, 3}, torch::kInt64);  // x, z, yaw rate.
   int64_t step_ = 0;
 };
 

@@ -25,6 +25,10 @@ struct TransferLossWeights {
   // a classifier of style would weigh it), not the mean absolute difference in cm. L1 pushes every
   // statistic equally, so it leaves the few large errors (a hand's range) for last.
   bool posture_gaussian = false;
+  // The hip's height (H's vertical channel) is the style's: the posture loss reaches it (the
+  // ground channels stay detached), and H is pulled toward the content's h on the ground
+  // channels only. The path and the contact timing keep their own losses.
+  bool bounce_from_style = false;
   // > 0 adds the planted-foot loss (core/train/foot_contact_loss.h) on the same decoded output:
   // feet still wherever f_delta(H) says they touch.
   double foot = 0.0;
