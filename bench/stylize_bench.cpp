@@ -1,5 +1,6 @@
 // The engine on the bundled model: transfer of a 2 s and a 60 s clip (the cost per frame
-// should match: windows are independent), and contact editing against its iteration count.
+// should match: windows are independent), at fp32 and at bf16 precision, and contact editing
+// against its iteration count.
 // Run: scripts/bench.sh
 #include <benchmark/benchmark.h>
 
@@ -7,21 +8,31 @@
 
 #include "core/motion/bvh.h"
 #include "core/nn/allocator.h"
+#include "core/nn/precision.h"
 #include "core/nn/threads.h"
 #include "core/stylize/stylizer.h"
 
 namespace motionstyle {
 namespace {
 
-const Stylizer& stylizer() {
-  static const std::shared_ptr<const Stylizer> kStylizer = [] {
+// The bundled model at fp32, or (bf16 true) at bf16 precision: the body posed in bf16.
+const Stylizer& stylizer(bool bf16 = false) {
+  static const bool configured = [] {
     nn::configure_allocator();
     nn::configure_threads(1);
-    auto s = Stylizer::Load(std::string(MOTIONSTYLE_SOURCE_DIR) + "/models/default");
+    return true;
+  }();
+  (void)configured;
+  const auto load = [](nn::Precision precision) {
+    StylizerOptions options;
+    options.precision = precision;
+    auto s = Stylizer::Load(std::string(MOTIONSTYLE_SOURCE_DIR) + "/models/default", options);
     if (!s.ok()) throw std::runtime_error(s.message());
     return s.value();
-  }();
-  return *kStylizer;
+  };
+  static const std::shared_ptr<const Stylizer> kFp32 = load(nn::Precision::kFp32);
+  static const std::shared_ptr<const Stylizer> kBf16 = load(nn::Precision::kBf16);
+  return bf16 ? *kBf16 : *kFp32;
 }
 
 // A clip of `seconds` at 30 fps: the 15 s elderly walk, repeated as often as needed.
@@ -43,7 +54,7 @@ void BM_Transfer(benchmark::State& state) {
   const Clip content = clip_of(static_cast<double>(state.range(0)));
   const TransferRequest request{{content, {}}, {std::nullopt, "youthful"}, std::nullopt, std::nullopt, {}, 1.0};
   for (auto _ : state) {
-    auto result = stylizer().transfer(request);
+    auto result = stylizer(state.range(1) == 1).transfer(request);
     if (!result.ok()) state.SkipWithError(result.message().c_str());
     benchmark::DoNotOptimize(result);
   }
@@ -52,7 +63,7 @@ void BM_Transfer(benchmark::State& state) {
       static_cast<double>(content.frames), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert,
       benchmark::Counter::OneK::kIs1000);
 }
-BENCHMARK(BM_Transfer)->Arg(2)->Arg(60)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Transfer)->ArgsProduct({{2, 60}, {0, 1}})->ArgNames({"seconds", "bf16"})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_EditContacts(benchmark::State& state) {
   const Clip motion = clip_of(4.0);

@@ -213,7 +213,7 @@ std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const
   const nn::TransferCodes codes{torch::cat(style, 0), torch::cat(timing, 0), torch::cat(trajectory, 0)};
   nn::TransferNet net = impl.bundle->transfer_net();
   const int64_t window = impl.bundle->window();
-  const auto decoded = impl.in_batches(rows, [&](int64_t begin, int64_t end) {
+  const auto decoded = impl.in_batches(rows, Stylizer::Impl::PassKind::kDecides, [&](int64_t begin, int64_t end) {
     const nn::TransferCodes part{codes.style.slice(0, begin, end), codes.contact_timing.slice(0, begin, end),
                                  codes.trajectory.slice(0, begin, end)};
     const nn::TransferOutput out = net->decode(part, window);
@@ -457,7 +457,7 @@ StyleScores Stylizer::classify_style(const PreparedMotion& motion) const {
   nn::StyleClassifier classifier = impl_->bundle->style_classifier();
   const torch::Tensor windows = impl_->feature_windows(motion);
   const torch::Tensor probabilities =
-      torch::softmax(impl_->in_batches(windows.size(0), [&](int64_t begin, int64_t end) {
+      torch::softmax(impl_->in_batches(windows.size(0), Impl::PassKind::kDecides, [&](int64_t begin, int64_t end) {
         return std::vector<torch::Tensor>{classifier->forward(windows.slice(0, begin, end))};
       })[0], 1).mean(0);
   StyleScores scores;

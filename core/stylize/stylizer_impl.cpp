@@ -71,11 +71,12 @@ torch::Tensor Stylizer::Impl::hip_windows(const PreparedMotion& source, const Wi
 }
 
 std::vector<torch::Tensor> Stylizer::Impl::in_batches(
-    int64_t rows, const std::function<std::vector<torch::Tensor>(int64_t, int64_t)>& pass) const {
+    int64_t rows, PassKind kind, const std::function<std::vector<torch::Tensor>(int64_t, int64_t)>& pass) const {
+  const bool bf16_allowed = kind == PassKind::kPoses && options.precision == nn::Precision::kBf16;
   std::vector<std::vector<torch::Tensor>> parts;
   for (int64_t begin = 0; begin < rows; begin += options.max_batch) {
     const int64_t end = std::min(rows, begin + options.max_batch);
-    const nn::ScopedBf16Autocast autocast(options.precision == nn::Precision::kBf16 && end - begin >= kBf16MinBatch);
+    const nn::ScopedBf16Autocast autocast(bf16_allowed && end - begin >= kBf16MinBatch);
     std::vector<torch::Tensor> outputs = pass(begin, end);
     for (torch::Tensor& t : outputs) t = t.to(torch::kFloat32);  // Whatever the precision inside.
     parts.push_back(std::move(outputs));
@@ -94,7 +95,7 @@ std::vector<WindowCodes> Stylizer::Impl::encode(const std::vector<const Prepared
   const auto [all_features, all_hips] = all_windows(motions);
   nn::TransferNet net = bundle->transfer_net();
   nn::ContactNet contact_net = bundle->contact_net();
-  const auto codes = in_batches(all_features.size(0), [&](int64_t begin, int64_t end) {
+  const auto codes = in_batches(all_features.size(0), PassKind::kDecides, [&](int64_t begin, int64_t end) {
     const torch::Tensor f = all_features.slice(0, begin, end), h = all_hips.slice(0, begin, end);
     return std::vector<torch::Tensor>{net->encode_style(f),
                                       net->encode_contact_timing(torch::sigmoid(contact_net->forward(h)), h),
@@ -110,7 +111,7 @@ std::vector<WindowCodes> Stylizer::Impl::encode(const std::vector<const Prepared
 std::vector<torch::Tensor> Stylizer::Impl::encode_latents(const std::vector<const PreparedMotion*>& motions) const {
   const auto [all_features, all_hips] = all_windows(motions);
   nn::Manifold manifold = bundle->manifold();
-  const torch::Tensor latents = in_batches(all_features.size(0), [&](int64_t begin, int64_t end) {
+  const torch::Tensor latents = in_batches(all_features.size(0), PassKind::kPoses, [&](int64_t begin, int64_t end) {
     return std::vector<torch::Tensor>{
         manifold->encode(all_features.slice(0, begin, end), all_hips.slice(0, begin, end)).mean};
   })[0];
@@ -119,7 +120,7 @@ std::vector<torch::Tensor> Stylizer::Impl::encode_latents(const std::vector<cons
 
 torch::Tensor Stylizer::Impl::decode_manifold(const torch::Tensor& hip, const torch::Tensor& latent) const {
   nn::Manifold manifold = bundle->manifold();
-  return in_batches(hip.size(0), [&](int64_t begin, int64_t end) {
+  return in_batches(hip.size(0), PassKind::kPoses, [&](int64_t begin, int64_t end) {
     return std::vector<torch::Tensor>{manifold->decode(hip.slice(0, begin, end), latent.slice(0, begin, end))};
   })[0];
 }

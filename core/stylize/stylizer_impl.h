@@ -42,10 +42,16 @@ struct Stylizer::Impl {
   // The hip velocity of `source` cut by the windows of `layout` (source at least as long).
   torch::Tensor hip_windows(const PreparedMotion& source, const WindowPlan& layout) const;
 
+  // What a pass's outputs feed. Bf16 precision applies to the passes that only pose the body;
+  // a pass whose outputs decide contacts, paths or verdicts (the transfer network's codes and
+  // hip velocity, f_delta, the classifier) stays in fp32, so that bf16's rounding cannot flip a
+  // contact near its threshold and move a planted foot by centimetres.
+  enum class PassKind { kDecides, kPoses };
+
   // Runs `pass` over rows [begin, end) of `rows` rows, at most max_batch at a time, and
   // concatenates each of its outputs.
   std::vector<torch::Tensor> in_batches(
-      int64_t rows, const std::function<std::vector<torch::Tensor>(int64_t, int64_t)>& pass) const;
+      int64_t rows, PassKind kind, const std::function<std::vector<torch::Tensor>(int64_t, int64_t)>& pass) const;
 
   // The codes of every window of each motion, all windows sharing batches.
   std::vector<WindowCodes> encode(const std::vector<const PreparedMotion*>& motions) const;

@@ -59,4 +59,23 @@ inline double mean_pose_distance(const Clip& a, const Clip& b) {
   return sum / (static_cast<double>(frames) * pa.joints);
 }
 
+// The largest difference between two clips' poses, over frames and joints: joint position (cm)
+// and global rotation (degrees).
+struct LargestPoseDifference {
+  double cm = 0, degrees = 0;
+};
+inline LargestPoseDifference largest_pose_difference(const Clip& a, const Clip& b) {
+  const GlobalPoses pa = forward_kinematics(a), pb = forward_kinematics(b);
+  LargestPoseDifference largest;
+  const int frames = std::min(pa.frames, pb.frames);
+  for (int f = 0; f < frames; ++f) {
+    for (int j = 0; j < pa.joints; ++j) {
+      largest.cm = std::max(largest.cm, length(pa.position(f, j) - pb.position(f, j)));
+      const double cosine = std::min(1.0, std::abs(dot(pa.rotation(f, j), pb.rotation(f, j))));
+      largest.degrees = std::max(largest.degrees, 2.0 * std::acos(cosine) * 180.0 / M_PI);
+    }
+  }
+  return largest;
+}
+
 }  // namespace motionstyle::testing

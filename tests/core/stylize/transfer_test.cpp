@@ -183,7 +183,10 @@ TEST(Transfer, ATurnTurnsAsFarAsTheContent) {
 // joint difference 0.4-1.1 mm; the largest 2-44 mm and 1-13 degrees where a contact decision
 // near its threshold flips (issue 15's 1 mm / 0.5 degree bound on every joint is not met, so
 // fp32 stays the default). A broken bf16 path (wrong casts, autocast left on) moves it by cm.
-TEST(Transfer, Bf16StaysWithinAFewMillimetresOfFp32OnAverage) {
+TEST(Transfer, Bf16StaysWithinAMillimetreOfFp32OnAverageAndMovesNoFootByCentimetres) {
+  // Only the passes that pose the body run in bf16; contacts and paths are decided in fp32.
+  // Measured: mean 0.2-0.7 mm, largest 2.5-6.7 mm and 0.5-2.6 degrees (hands, at the chain's
+  // end). With every pass in bf16 the largest was 44 mm, where a contact flipped.
   StylizerOptions options;
   options.precision = nn::Precision::kBf16;
   auto bf16 = Stylizer::Load(source_path("models/default"), options);
@@ -195,9 +198,12 @@ TEST(Transfer, Bf16StaysWithinAFewMillimetresOfFp32OnAverage) {
     auto reference = bundled_stylizer().transfer(request);
     auto low = bf16.value()->transfer(request);
     ASSERT_TRUE(reference.ok() && low.ok());
-    const double difference = mean_pose_distance(reference.value().clip, low.value().clip);
-    EXPECT_LT(difference, 0.25) << name;
-    EXPECT_GT(difference, 0.0) << name << ": bf16 changed nothing, so it did not run";
+    const LargestPoseDifference largest = largest_pose_difference(reference.value().clip, low.value().clip);
+    const double mean = mean_pose_distance(reference.value().clip, low.value().clip);
+    EXPECT_LT(mean, 0.1) << name;
+    EXPECT_LT(largest.cm, 1.5) << name;
+    EXPECT_LT(largest.degrees, 4.0) << name;
+    EXPECT_GT(mean, 0.0) << name << ": bf16 changed nothing, so it did not run";
   }
 }
 
