@@ -28,8 +28,9 @@ const char* kServerUsage =
     "  browser origins (scheme://host[:port]) whose pages may call the API, or '*'; default none:\n"
     "  a request with another Origin than the server's own gets 403. web-dir: the built page\n"
     "  served at GET / (scripts/setup.sh builds it); where it is absent, the API alone.\n"
-    "  precision: the networks' arithmetic, default fp32; bf16 runs batches of 4+ windows under\n"
-    "  bfloat16 autocast (faster where the CPU has AVX512-BF16 or AMX; answers move by ~1 mm on\n"
+    "  precision: the networks' arithmetic, default fp32; bf16 poses the body (the manifold's\n"
+    "  batches of 4+ windows) under bfloat16 autocast, faster where the CPU has AVX512-BF16 or\n"
+    "  AMX, with contacts and paths still decided in fp32 (answers move by under 1 mm on\n"
     "  average, bench/RESULTS.md); auto takes bf16 where the CPU has it natively.\n";
 
 namespace {
