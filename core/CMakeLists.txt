@@ -58,6 +58,7 @@ add_library(motionstyle_core
   train/model_report.cpp
   train/model_trainers.cpp
   train/posture_loss.cpp
+  train/stride_speed_loss.cpp
   train/trainer.cpp
   train/training_set.cpp
   train/transfer_trainer.cpp

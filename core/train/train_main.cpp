@@ -24,6 +24,7 @@ const char* kUsage =
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
     "                         [--spread-weight F] [--style-weight F] [--posture-weight F]\n"
     "                         [--posture-gaussian] [--bounce-from-style] [--foot-weight F]\n"
+    "                         [--timing-bounce-weight F] [--stride-speed-weight F]\n"
     "                         [--timing-weight F] [--init FILE] [--checkpoint-every N]\n"
     "                         [--log-every N] [--autocast-bf16]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
@@ -41,7 +42,11 @@ const char* kUsage =
     "    posture statistic in units of its spread between performances of one content and style\n"
     "    (a Gaussian log-likelihood), instead of the mean absolute difference in cm;\n"
     "    --bounce-from-style: the hip's vertical velocity is the style's (the posture loss\n"
-    "    reaches it; H is held to the content's h on the ground channels only); --foot-weight: its planted-foot loss, feet still where\n"
+    "    reaches it; H is held to the content's h on the ground channels only);\n"
+    "    --timing-bounce-weight: on steps whose contact timing is the style clip's, H's vertical\n"
+    "    channel held to that clip's h (default 0); --stride-speed-weight: on those steps, the\n"
+    "    ground speed over its window mean held to the style clip's (default 0);\n"
+    "    --foot-weight: its planted-foot loss, feet still where\n"
     "    f_delta(H) says they touch (default 0); --timing-weight: L_ctt's weight, f_delta(H)\n"
     "    against the timing source's contacts (default 0.5, the paper's). --init: a model\n"
     "    file to start from (fine-tuning) when there is no checkpoint to resume; steps count\n"
@@ -133,6 +138,8 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
     else if (a == "--posture-gaussian") transfer_weights.posture_gaussian = true;
     else if (a == "--bounce-from-style") transfer_weights.bounce_from_style = true;
+    else if (a == "--timing-bounce-weight" && has_value) transfer_weights.timing_bounce = std::stod(args[++i]);
+    else if (a == "--stride-speed-weight" && has_value) transfer_weights.stride_speed = std::stod(args[++i]);
     else if (a == "--foot-weight" && has_value) transfer_weights.foot = std::stod(args[++i]);
     else if (a == "--timing-weight" && has_value) transfer_weights.timing = std::stod(args[++i]);
     else if (a == "--init" && has_value) options.init_weights = args[++i];

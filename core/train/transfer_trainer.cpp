@@ -10,6 +10,7 @@
 #include "core/train/network_trainer.h"
 #include "core/train/foot_contact_loss.h"
 #include "core/train/posture_loss.h"
+#include "core/train/stride_speed_loss.h"
 
 namespace motionstyle {
 namespace {
@@ -38,6 +39,8 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["posture_weight"] = weights_.posture;
     j["posture_gaussian"] = weights_.posture_gaussian;
     j["bounce_from_style"] = weights_.bounce_from_style;
+    j["timing_bounce_weight"] = weights_.timing_bounce;
+    j["stride_speed_weight"] = weights_.stride_speed;
     j["foot_weight"] = weights_.foot;
     j["timing_weight"] = weights_.timing;
     return j.dump();
@@ -77,6 +80,15 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     torch::Tensor total = rec + 0.5 * cyc + 0.5 * tj + weights_.timing * ctt;
     Losses losses{{"rec", rec.item<double>()}, {"cyc", cyc.item<double>()}, {"tj", tj.item<double>()},
                   {"ctt", ctt.item<double>()}};
+    if (timing_from_style) {
+      // Logged on these steps only, even at weight 0, so runs can be compared.
+      const torch::Tensor bounce = (out.hip.select(2, 1) - s.hip.select(2, 1)).pow(2).mean();
+      if (weights_.timing_bounce > 0) total = total + weights_.timing_bounce * bounce;
+      losses.emplace_back("timing_bounce", bounce.item<double>());
+      const torch::Tensor stride = stride_speed_loss(out.hip * hip_scale_, s.hip * hip_scale_, c.hip * hip_scale_);
+      if (weights_.stride_speed > 0) total = total + weights_.stride_speed * stride;
+      losses.emplace_back("stride_speed", stride.item<double>());
+    }
     {
       // The real performance of the content in the style clip's style; its mirroring follows
       // the content's (a mirrored left-hand wave is a right-hand one). Logged even at weight 0.

@@ -29,6 +29,14 @@ struct TransferLossWeights {
   // ground channels stay detached), and H is pulled toward the content's h on the ground
   // channels only. The path and the contact timing keep their own losses.
   bool bounce_from_style = false;
+  // > 0: on the steps whose contact timing is the style clip's, H's vertical channel is held to
+  // that clip's h with this weight. The hip's bounce marks the steps, so this supervises the
+  // timing directly where f_delta alone lets touch-downs flicker.
+  double timing_bounce = 0.0;
+  // > 0: on those steps, the ground speed's profile within the window (speed over its window
+  // mean) is held to the style clip's, for pairs where both move. The path loss keeps the
+  // integral; the profile is how the style paces a stride.
+  double stride_speed = 0.0;
   // > 0 adds the planted-foot loss (core/train/foot_contact_loss.h) on the same decoded output:
   // feet still wherever f_delta(H) says they touch.
   double foot = 0.0;
