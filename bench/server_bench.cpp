@@ -2,7 +2,8 @@
 // port, driven by closed-loop clients. Reports (bench/RESULTS.md):
 //   - throughput with batching (--max-batch 16) against without (1), at concurrency 1, 4, 16;
 //   - server overhead at concurrency 1 against calling the engine in-process;
-//   - p50 and p99 latency at 80% of peak throughput (open loop, constant rate);
+//   - p50 and p99 latency at 80% of peak throughput (open loop, constant rate) and at 70% of
+//     peak with Poisson arrivals (seeded);
 //   - resident memory after 100 and after N requests.
 // Run: build/bench/server_bench [--seconds S] [--requests N]
 #include <httplib.h>
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <string>
 #include <thread>
 
@@ -92,9 +94,18 @@ std::pair<double, std::vector<double>> closed_loop(int port, const std::string& 
   return {done / seconds, all};
 }
 
-// Open loop at `rate` requests/s; latency counted from each request's intended send time.
-std::vector<double> open_loop(int port, const std::string& body, double rate, double seconds) {
-  const int total = static_cast<int>(rate * seconds);
+// Send times at `rate` requests/s over `seconds`: evenly spaced, or a Poisson process.
+std::vector<double> arrival_times(double rate, double seconds, bool poisson) {
+  std::mt19937 rng(1);
+  std::exponential_distribution<double> gap(rate);
+  std::vector<double> times;
+  for (double t = 0; t < seconds; t = poisson ? t + gap(rng) : (times.size() + 1) / rate) times.push_back(t);
+  return times;
+}
+
+// Open loop: one request at each of `times`; latency counted from its intended send time.
+std::vector<double> open_loop(int port, const std::string& body, const std::vector<double>& times) {
+  const int total = static_cast<int>(times.size());
   std::vector<double> latencies(total, -1);
   const auto start = std::chrono::steady_clock::now();
   std::atomic<int> next{0};
@@ -105,7 +116,7 @@ std::vector<double> open_loop(int port, const std::string& body, double rate, do
       client.set_read_timeout(60, 0);
       client.set_tcp_nodelay(true);
       for (int i = next++; i < total; i = next++) {
-        const auto intended = start + Seconds(i / rate);
+        const auto intended = start + std::chrono::duration_cast<Clock::duration>(Seconds(times[i]));
         std::this_thread::sleep_until(intended);
         auto r = client.Post("/transfer", body, "application/json");
         if (r && r->status == 200) latencies[i] = Seconds(std::chrono::steady_clock::now() - intended).count();
@@ -184,10 +195,23 @@ int main(int argc, char** argv) {
                   "overhead %.2fx (JSON), %.2fx (BVH)\n", c->frames, 1e3 * percentile(latencies, 0.5),
                   1e3 * percentile(raw, 0.5), 1e3 * percentile(direct, 0.5),
                   percentile(latencies, 0.5) / percentile(direct, 0.5), percentile(raw, 0.5) / percentile(direct, 0.5));
+      // Of the BVH body's overhead, what reading the clip costs; the rest is HTTP and hand-offs.
+      const std::string text = format_bvh(*c);
+      std::vector<double> parsing;
+      for (int i = 0; i < 200; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        (void)parse_bvh(text);
+        parsing.push_back(Seconds(std::chrono::steady_clock::now() - t0).count());
+      }
+      std::printf("  of which parsing the %zu-byte BVH body: %.2f ms\n", text.size(), 1e3 * percentile(parsing, 0.5));
     }
-    const std::vector<double> at80 = open_loop(r.port, body, 0.8 * peak, seconds);
+    const std::vector<double> at80 = open_loop(r.port, body, arrival_times(0.8 * peak, seconds, false));
     std::printf("open loop at 80%% of peak (%.1f req/s): p50 %.1f ms, p99 %.1f ms (%zu answered)\n", 0.8 * peak,
                 1e3 * percentile(at80, 0.5), 1e3 * percentile(at80, 0.99), at80.size());
+    const std::vector<double> poisson = open_loop(r.port, body, arrival_times(0.7 * peak, 2 * seconds, true));
+    std::printf("open loop at 70%% of peak, Poisson (%.1f req/s): p50 %.1f ms, p99 %.1f ms, p99/p50 %.2fx (%zu answered)\n",
+                0.7 * peak, 1e3 * percentile(poisson, 0.5), 1e3 * percentile(poisson, 0.99),
+                percentile(poisson, 0.99) / percentile(poisson, 0.5), poisson.size());
   }
 
   {

@@ -1,6 +1,7 @@
 // The engine on the bundled model: transfer of a 2 s and a 60 s clip (the cost per frame
 // should match: windows are independent), at fp32 and at bf16 precision, and contact editing
-// against its iteration count.
+// against its iteration count; and N 2 s requests in one call, as the server's batcher makes
+// them, against one at a time: the most batching can gain in-process.
 // Run: scripts/bench.sh
 #include <benchmark/benchmark.h>
 
@@ -64,6 +65,24 @@ void BM_Transfer(benchmark::State& state) {
       benchmark::Counter::OneK::kIs1000);
 }
 BENCHMARK(BM_Transfer)->ArgsProduct({{2, 60}, {0, 1}})->ArgNames({"seconds", "bf16"})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// `requests` 2 s transfers (one window each) in one call; time per request.
+void BM_TransferBatch(benchmark::State& state) {
+  const TransferRequest one{{clip_of(2.0), {}}, {std::nullopt, "youthful"}, std::nullopt, std::nullopt, {}, 1.0};
+  const std::vector<TransferRequest> requests(static_cast<size_t>(state.range(0)), one);
+  for (auto _ : state) {
+    auto results = stylizer().transfer(requests);
+    for (const auto& r : results) {
+      if (!r.ok()) state.SkipWithError(r.message().c_str());
+    }
+    benchmark::DoNotOptimize(results);
+  }
+  // Seconds per request (printed with an SI prefix: 5.2m is 5.2 ms).
+  state.counters["s_per_request"] = benchmark::Counter(
+      static_cast<double>(requests.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert,
+      benchmark::Counter::OneK::kIs1000);
+}
+BENCHMARK(BM_TransferBatch)->Arg(1)->Arg(4)->Arg(16)->ArgNames({"requests"})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_EditContacts(benchmark::State& state) {
   const Clip motion = clip_of(4.0);
