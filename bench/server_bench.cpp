@@ -22,6 +22,7 @@
 #include <thread>
 
 #include "core/motion/bvh.h"
+#include "core/motion/motion_import.h"
 #include "core/nn/allocator.h"
 #include "core/nn/threads.h"
 #include "server/service.h"
@@ -195,15 +196,24 @@ int main(int argc, char** argv) {
                   "overhead %.2fx (JSON), %.2fx (BVH)\n", c->frames, 1e3 * percentile(latencies, 0.5),
                   1e3 * percentile(raw, 0.5), 1e3 * percentile(direct, 0.5),
                   percentile(latencies, 0.5) / percentile(direct, 0.5), percentile(raw, 0.5) / percentile(direct, 0.5));
-      // Of the BVH body's overhead, what reading the clip costs; the rest is HTTP and hand-offs.
+      // Of the BVH body's overhead, what the server does to the clip that the engine does not:
+      // parse it, import it (rig, units, up axis), and export the answer to the input's layout.
       const std::string text = format_bvh(*c);
-      std::vector<double> parsing;
-      for (int i = 0; i < 200; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        (void)parse_bvh(text);
-        parsing.push_back(Seconds(std::chrono::steady_clock::now() - t0).count());
-      }
-      std::printf("  of which parsing the %zu-byte BVH body: %.2f ms\n", text.size(), 1e3 * percentile(parsing, 0.5));
+      const auto timed = [](const auto& work) {
+        std::vector<double> seconds;
+        for (int i = 0; i < 200; ++i) {
+          const auto t0 = std::chrono::steady_clock::now();
+          work();
+          seconds.push_back(Seconds(std::chrono::steady_clock::now() - t0).count());
+        }
+        return 1e3 * percentile(seconds, 0.5);
+      };
+      const double parse_ms = timed([&] { (void)parse_bvh(text); });
+      const ImportedClip imported = import_clip(*c).value();
+      const double import_ms = timed([&] { (void)import_clip(*c); });
+      const double export_ms = timed([&] { (void)export_clip(imported.clip, imported.report); });
+      std::printf("  of which, per request: parsing the %zu-byte body %.2f ms, importing %.2f ms, exporting %.2f ms\n",
+                  text.size(), parse_ms, import_ms, export_ms);
     }
     const std::vector<double> at80 = open_loop(r.port, body, arrival_times(0.8 * peak, seconds, false));
     std::printf("open loop at 80%% of peak (%.1f req/s): p50 %.1f ms, p99 %.1f ms (%zu answered)\n", 0.8 * peak,
