@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/metrics/contact_metrics.h"
 #include "core/metrics/trajectory_error.h"
@@ -60,16 +62,24 @@ inline double mean_pose_distance(const Clip& a, const Clip& b) {
 }
 
 // The largest difference between two clips' poses, over frames and joints: joint position (cm)
-// and global rotation (degrees).
+// and global rotation (degrees). With `only_joint_names_containing`, over those joints alone.
 struct LargestPoseDifference {
   double cm = 0, degrees = 0;
 };
-inline LargestPoseDifference largest_pose_difference(const Clip& a, const Clip& b) {
+inline LargestPoseDifference largest_pose_difference(const Clip& a, const Clip& b,
+                                                     const std::vector<std::string>& only_joint_names_containing = {}) {
   const GlobalPoses pa = forward_kinematics(a), pb = forward_kinematics(b);
+  const auto counted = [&](int j) {
+    if (only_joint_names_containing.empty()) return true;
+    const std::string& name = a.skeleton->joint(j).name;
+    return std::any_of(only_joint_names_containing.begin(), only_joint_names_containing.end(),
+                       [&](const std::string& part) { return name.find(part) != std::string::npos; });
+  };
   LargestPoseDifference largest;
   const int frames = std::min(pa.frames, pb.frames);
   for (int f = 0; f < frames; ++f) {
     for (int j = 0; j < pa.joints; ++j) {
+      if (!counted(j)) continue;
       largest.cm = std::max(largest.cm, length(pa.position(f, j) - pb.position(f, j)));
       const double cosine = std::min(1.0, std::abs(dot(pa.rotation(f, j), pb.rotation(f, j))));
       largest.degrees = std::max(largest.degrees, 2.0 * std::acos(cosine) * 180.0 / M_PI);
