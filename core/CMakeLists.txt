@@ -23,6 +23,7 @@ add_library(motionstyle_motion
   motion/rig_presets.cpp
   motion/rotation.cpp
   motion/skeleton.cpp
+  motion/rig_proportions.cpp
   motion/up_axis.cpp
   motion/windows.cpp
   metrics/contact_metrics.cpp

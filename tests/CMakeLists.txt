@@ -20,6 +20,7 @@ add_executable(motionstyle_tests
   core/motion/mirror_test.cpp
   core/motion/resample_test.cpp
   core/motion/rig_presets_test.cpp
+  core/motion/rig_proportions_test.cpp
   core/motion/rotation_test.cpp
   core/motion/skeleton_test.cpp
   core/motion/up_axis_test.cpp

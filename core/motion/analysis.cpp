@@ -5,7 +5,8 @@
 namespace motionstyle {
 
 Result<ClipAnalysis> analyse_clip(const Clip& clip, const JointNameMap& names,
-                                  const ContactThresholds& thresholds, double position_scale) {
+                                  const ContactThresholds& thresholds, double position_scale,
+                                  const RigProportions* model_proportions) {
   auto feature_joints = resolve_joints(*clip.skeleton, feature_joint_names(), names);
   if (!feature_joints.ok()) return feature_joints.status();
   auto body = BodyJoints::Resolve(*clip.skeleton, names);
@@ -19,6 +20,12 @@ Result<ClipAnalysis> analyse_clip(const Clip& clip, const JointNameMap& names,
   a.poses = forward_kinematics(a.clip);
   if (position_scale != 1.0) {
     for (Vec3& p : a.poses.positions) p = p * position_scale;
+  }
+  if (model_proportions) {
+    auto own = rig_proportions(*a.clip.skeleton, names);
+    if (!own.ok()) return own.status();
+    relay_on_proportions(&a.poses, *a.clip.skeleton, feature_joints.value(), own.value(), position_scale,
+                         *model_proportions);
   }
   a.root = compute_root_trajectory(a.poses, a.body, a.clip.frame_time);
   a.hip = compute_hip_velocity(a.poses, a.body, a.root);

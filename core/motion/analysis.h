@@ -5,6 +5,7 @@
 #include "core/motion/contacts.h"
 #include "core/motion/features.h"
 #include "core/motion/local_frame.h"
+#include "core/motion/rig_proportions.h"
 
 namespace motionstyle {
 
@@ -23,9 +24,12 @@ struct ClipAnalysis {
 // Fails with the list of missing joints when the clip lacks one the model needs.
 // `position_scale` multiplies every world position after forward kinematics (before root, hip
 // velocity, contacts and features): the ratio of the model skeleton's hip height to the clip's,
-// so that a rig of other proportions is seen at the model's size.
+// so that a rig of other proportions is seen at the model's size. With `model_proportions`, the
+// poses are then moved onto the model skeleton's bone lengths (rig_proportions.h), so that only
+// the performance, not the rig, differs from the capture the networks learnt.
 Result<ClipAnalysis> analyse_clip(const Clip& clip, const JointNameMap& names = {},
                                   const ContactThresholds& thresholds = {},
-                                  double position_scale = 1.0);
+                                  double position_scale = 1.0,
+                                  const RigProportions* model_proportions = nullptr);
 
 }  // namespace motionstyle

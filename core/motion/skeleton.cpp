@@ -177,18 +177,4 @@ Result<double> hip_height(const Skeleton& skeleton, const JointNameMap& names) {
   return 0.5 * (left + right);
 }
 
-Result<double> body_height(const Skeleton& skeleton, const JointNameMap& names) {
-  auto legs = hip_height(skeleton, names);
-  if (!legs.ok()) return legs.status();
-  auto trunk = resolve_joints(skeleton, {"Hips", "Head"}, names);
-  if (!trunk.ok()) return trunk.status();
-  const int hips = trunk.value()[0];
-  // The rest pose has no rotation, so the hips-to-head vector is the sum of the offsets on the way.
-  Vec3 hips_to_head{0, 0, 0};
-  int j = trunk.value()[1];
-  for (; j >= 0 && j != hips; j = skeleton.joint(j).parent) hips_to_head = hips_to_head + skeleton.joint(j).offset;
-  if (j != hips) return Status::Error("the head is not below the hips");
-  return legs.value() + length(hips_to_head);
-}
-
 }  // namespace motionstyle

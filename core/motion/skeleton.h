@@ -102,10 +102,4 @@ Result<std::vector<int>> resolve_joints(const Skeleton& skeleton,
 // legs (cm). Used to scale between rigs of different proportions.
 Result<double> hip_height(const Skeleton& skeleton, const JointNameMap& names = {});
 
-// The body's size for scaling between rigs: the straight-leg hip height plus the rest-pose
-// distance from the hips to the head (cm). With the spine in, a rig with shorter legs is not
-// read as one with a longer trunk: scaled by hip height alone, legs 10% shorter made the trunk
-// and arms look 11% longer to the networks.
-Result<double> body_height(const Skeleton& skeleton, const JointNameMap& names = {});
-
 }  // namespace motionstyle

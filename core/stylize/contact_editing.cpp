@@ -137,7 +137,8 @@ Result<ContactEditResult> Stylizer::edit_contacts(const ContactEditRequest& requ
   auto prepared = impl_->prepare(request.motion);
   if (!prepared.ok()) return prepared.status().about("motion");
   const PreparedMotion& motion = *prepared.value();
-  auto own = detect_clip_contacts(request.motion.clip, request.motion.names, motion.position_scale);
+  auto own = detect_clip_contacts(request.motion.clip, request.motion.names, motion.position_scale,
+                                  motion.model_proportions.get());
   if (!own.ok()) return own.status();
   auto wanted = requested_contacts(request, own.value());
   if (!wanted.ok()) return wanted.status();

@@ -38,14 +38,14 @@ Result<std::shared_ptr<const PreparedMotion>> prepare_motion(const Clip& clip, c
   auto legs = hip_height(*clip.skeleton, names);
   if (!legs.ok()) return legs.status();
   if (!(legs.value() > 1e-3)) return Status::Error("the skeleton's legs have no length (hip height 0)");
-  auto height = body_height(*clip.skeleton, names);
-  if (!height.ok()) return height.status();
-  const double scale = scaling.reference_body_height / height.value();
-  auto analysis = analyse_clip(clip, names, {}, scale);
+  // Legs set the scale: a stride is measured against them, and the feet must reach the floor.
+  // The trunk and arms then take the model's lengths.
+  const double scale = scaling.proportions->hip_height / legs.value();
+  auto analysis = analyse_clip(clip, names, {}, scale, scaling.proportions.get());
   if (!analysis.ok()) return analysis.status();
 
   auto motion = std::make_shared<PreparedMotion>(PreparedMotion{
-      std::move(analysis.value()), names, scale, {}, {}, WindowPlan(0, window, overlap)});
+      std::move(analysis.value()), names, scale, scaling.proportions, {}, {}, WindowPlan(0, window, overlap)});
   const ClipAnalysis& a = motion->analysis;
   motion->features = a.features.values;
   scaling.features->normalize(motion->features.data(), a.features.frames);
@@ -78,11 +78,20 @@ std::vector<float> normalised_hip(const HipVelocity& hip, const std::vector<floa
   return out;
 }
 
-Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale) {
+Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale,
+                                           const RigProportions* model_proportions) {
   auto body = BodyJoints::Resolve(*clip.skeleton, names);
   if (!body.ok()) return body.status();
   GlobalPoses poses = forward_kinematics(clip);
   for (Vec3& p : poses.positions) p = p * position_scale;
+  if (model_proportions) {
+    auto own = rig_proportions(*clip.skeleton, names);
+    if (!own.ok()) return own.status();
+    auto feature_joints = resolve_joints(*clip.skeleton, feature_joint_names(), names);
+    if (!feature_joints.ok()) return feature_joints.status();
+    relay_on_proportions(&poses, *clip.skeleton, feature_joints.value(), own.value(), position_scale,
+                         *model_proportions);
+  }
   return detect_contacts(poses, body.value(), clip.frame_time);
 }
 

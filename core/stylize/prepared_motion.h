@@ -16,13 +16,15 @@ namespace motionstyle {
 struct ModelScaling {
   const NormalizationStats* features = nullptr;
   std::vector<float> hip_scale;   // Per hip channel (x, y, z, yaw rate): h is divided by it.
-  double reference_body_height = 0;  // cm: the training skeleton's body_height.
+  // The training skeleton's: inputs are seen at its hip height and on its bone lengths.
+  std::shared_ptr<const RigProportions> proportions;
 };
 
 struct PreparedMotion {
   ClipAnalysis analysis;     // At 30 fps, positions at the model's size.
   JointNameMap names;
-  double position_scale = 1;  // Model cm per input cm.
+  double position_scale = 1;  // Model cm per input cm: the model's hip height over the input's.
+  std::shared_ptr<const RigProportions> model_proportions;  // Moved onto these (analysis.h).
   std::vector<float> features;  // frames x F, normalised.
   std::vector<float> hip;       // frames x 4, divided by the hip scale.
   WindowPlan plan;
@@ -40,7 +42,9 @@ Result<std::shared_ptr<const PreparedMotion>> prepare_motion(const Clip& clip, c
 HipVelocity hip_from_normalised(const std::vector<float>& hip, const std::vector<float>& hip_scale);
 std::vector<float> normalised_hip(const HipVelocity& hip, const std::vector<float>& hip_scale);
 
-// Contacts of a clip at its own frame rate, with positions at the model's size.
-Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale);
+// Contacts of a clip at its own frame rate, with positions at the model's size (and on the
+// model's proportions, where given), as prepare_motion sees them.
+Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale,
+                                           const RigProportions* model_proportions = nullptr);
 
 }  // namespace motionstyle

@@ -139,9 +139,9 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
   for (const Status& error : errors) {
     if (!error.ok()) return error;
   }
-  auto height = body_height(*clips.front()->skeleton);
-  if (!height.ok()) return Status::Error(files.front().string() + ": " + height.message());
-  impl->scaling.reference_body_height = height.value();
+  auto proportions = rig_proportions(*clips.front()->skeleton);
+  if (!proportions.ok()) return Status::Error(files.front().string() + ": " + proportions.message());
+  impl->scaling.proportions = std::make_shared<const RigProportions>(std::move(proportions).value());
   run_on_two_threads(files.size(), [&](size_t i) {
     torch::InferenceMode inference;
     try {
@@ -483,7 +483,7 @@ Result<ContactLabels> Stylizer::contacts(const MotionInput& motion, const Prepar
       static_cast<int>(a.contacts.size()) == motion.clip.frames) {
     return a.contacts;
   }
-  return detect_clip_contacts(motion.clip, motion.names, prepared.position_scale);
+  return detect_clip_contacts(motion.clip, motion.names, prepared.position_scale, prepared.model_proportions.get());
 }
 
 Result<ContactLabels> Stylizer::hip_contacts(const MotionInput& motion) const {

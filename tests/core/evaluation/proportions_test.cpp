@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "core/motion/analysis.h"
+#include "core/motion/features.h"
 #include "core/motion/kinematics.h"
 #include "test_support.h"
 
@@ -48,6 +51,38 @@ TEST(Proportions, LongerLimbsKeepTheSpineAndTheFeetOnTheFloor) {
   // knee's bend.
   EXPECT_NEAR(lowest(after, toes), lowest(before, toes), 1.5);
   EXPECT_GT(after.position(0, hips).y, before.position(0, hips).y + 3.0);
+}
+
+// The engine sees a user's rig on the capture's bone lengths (core/motion/rig_proportions.h):
+// limbs 10% shorter must come back as the capture's own pose, joint for joint about the hips.
+TEST(Proportions, MovedOntoTheCapturesRigShorterLimbsGiveTheCapturesPose) {
+  const Clip clip = testing::load_sample("dataset-2_walk_normal_001");
+  const RigProportions capture = rig_proportions(*clip.skeleton).value();
+  for (const double limbs : {0.9, 1.1}) {
+    const Clip other = with_proportions(clip, 1.0, limbs);
+    const double scale = capture.hip_height / hip_height(*other.skeleton).value();
+    EXPECT_NEAR(scale, 1.0 / limbs, 1e-9);
+    auto seen = analyse_clip(other, {}, {}, scale, &capture), own = analyse_clip(clip);
+    ASSERT_TRUE(seen.ok() && own.ok());
+    const std::vector<int> joints = resolve_joints(*clip.skeleton, feature_joint_names()).value();
+    const int hips = clip.skeleton->find("Hips");
+    double largest = 0;
+    for (int f = 0; f < own.value().poses.frames; ++f) {
+      for (const int j : joints) {
+        const Vec3 a = seen.value().poses.position(f, j) - seen.value().poses.position(f, hips);
+        const Vec3 b = own.value().poses.position(f, j) - own.value().poses.position(f, hips);
+        largest = std::max(largest, length(a - b));
+      }
+    }
+    EXPECT_LT(largest, 1e-6) << "limbs x" << limbs;
+    // Without the move, the scale alone leaves the trunk 1/limbs as long.
+    auto scaled_only = analyse_clip(other, {}, {}, scale);
+    const int head = clip.skeleton->find("Head");
+    const double trunk = length(own.value().poses.position(0, head) - own.value().poses.position(0, hips));
+    const double scaled_trunk =
+        length(scaled_only.value().poses.position(0, head) - scaled_only.value().poses.position(0, hips));
+    EXPECT_GT(std::fabs(scaled_trunk - trunk), 3.0);
+  }
 }
 
 }  // namespace

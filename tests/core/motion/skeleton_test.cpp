@@ -77,17 +77,5 @@ TEST(Skeleton, HipHeightIsTheStraightLegLength) {
   EXPECT_NEAR(height.value(), 39.08 + 40.99, 0.05);
 }
 
-TEST(Skeleton, BodyHeightAddsTheTrunkToTheLegs) {
-  const Clip clip = testing::load_sample("dataset-2_walk_normal_001");
-  auto legs = hip_height(*clip.skeleton);
-  auto body = body_height(*clip.skeleton);
-  ASSERT_TRUE(body.ok()) << body.message();
-  // Hips to head on this rig: 47.6 cm.
-  EXPECT_NEAR(body.value() - legs.value(), 47.6, 0.1);
-  RawSkeleton raw = clip.skeleton->ToRaw();
-  for (RawJoint& j : raw.joints) j.offset = j.offset * 2.0;
-  EXPECT_NEAR(body_height(Skeleton::Build(raw).value()).value(), 2.0 * body.value(), 1e-9);
-}
-
 }  // namespace
 }  // namespace motionstyle

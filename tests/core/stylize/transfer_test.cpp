@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "core/evaluation/proportions.h"
 #include "core/motion/resample.h"
 #include "stylizer_test_support.h"
 
@@ -177,6 +178,47 @@ TEST(Transfer, ATurnTurnsAsFarAsTheContent) {
   ASSERT_GT(heading_change(in.root), 1.0);
   EXPECT_NEAR(heading_change(out.root), heading_change(in.root), 0.1);
   EXPECT_LT(trajectory_error(out.root, in.root).xz_cm, 0.05 * path_length(in.root));
+}
+
+// Users' rigs rarely have the capture's proportions. Seen on the capture's bone lengths, a user
+// whose content and style clips both have limbs 10% shorter gets what the capture's own rig
+// gets: the same pose about the hips (compared on the capture's lengths), the same path, the
+// feet on the rig's floor.
+TEST(Transfer, ARigWithShorterLimbsIsRestyledAsTheCapturesOwn) {
+  const Clip walk = load_sample(kWalk), elderly = load_sample(kElderly);
+  const auto restyle = [](const Clip& content, const Clip& style) {
+    TransferRequest request{{content, {}}, {MotionInput{style, {}}, ""}, std::nullopt, std::nullopt, {1, 0, 0}, 1.0};
+    auto result = bundled_stylizer().transfer(request);
+    if (!result.ok()) throw std::runtime_error(result.message());
+    return result.value().clip;
+  };
+  const Clip short_walk = with_proportions(walk, 1.0, 0.9);
+  const Clip own = restyle(walk, elderly), other = restyle(short_walk, with_proportions(elderly, 1.0, 0.9));
+  const RigProportions capture = rig_proportions(*walk.skeleton).value();
+  const double scale = capture.hip_height / hip_height(*short_walk.skeleton).value();
+  const ClipAnalysis a = analysed(own);
+  auto b = analyse_clip(other, {}, {}, scale, &capture);
+  ASSERT_TRUE(b.ok()) << b.message();
+  const int hips = walk.skeleton->find("Hips");
+  const std::vector<int> joints = resolve_joints(*walk.skeleton, feature_joint_names()).value();
+  double sum = 0;
+  for (int f = 0; f < a.poses.frames; ++f) {
+    for (const int j : joints) {
+      sum += length((a.poses.position(f, j) - a.poses.position(f, hips)) -
+                    (b.value().poses.position(f, j) - b.value().poses.position(f, hips)));
+    }
+  }
+  // Measured: 0.59 cm; 1.07 with the rig scaled to the capture's hip height but not moved onto
+  // its bone lengths (the style clip's trunk then reads 11% long).
+  EXPECT_LT(sum / (a.poses.frames * joints.size()), 0.8);
+  const ClipAnalysis in = analysed(short_walk), out = analysed(other);
+  EXPECT_LT(trajectory_error(out.root, in.root).xz_cm, 0.02 * path_length(in.root));
+  const auto lowest_toe = [&](const ClipAnalysis& c) {
+    double y = 1e9;
+    for (int f = 0; f < c.poses.frames; ++f) y = std::min({y, c.poses.position(f, c.body.toe_left).y, c.poses.position(f, c.body.toe_right).y});
+    return y;
+  };
+  EXPECT_NEAR(lowest_toe(out), lowest_toe(in), 1.5);
 }
 
 // bf16 arithmetic (--precision bf16) must stay close to fp32. Measured on this model: mean
