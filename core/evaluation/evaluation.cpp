@@ -17,6 +17,7 @@
 #include "core/evaluation/eval_pictures.h"
 #include "core/evaluation/posture_classifier.h"
 #include "core/evaluation/proportions.h"
+#include "core/stylize/prepared_motion.h"
 
 namespace motionstyle {
 namespace {
@@ -40,17 +41,6 @@ struct EvalClip {
   std::string content;  // e.g. "walk".
 };
 
-// `features` with every joint's local position divided by `scale`.
-PoseFeatures positions_divided(PoseFeatures features, double scale) {
-  const int joints = features.dimension / kFeaturesPerJoint;
-  for (int f = 0; f < features.frames; ++f) {
-    float* row = features.values.data() + static_cast<size_t>(f) * features.dimension;
-    for (int j = 0; j < joints; ++j)
-      for (int axis = 0; axis < 3; ++axis) row[j * kFeaturesPerJoint + axis] /= static_cast<float>(scale);
-  }
-  return features;
-}
-
 // The rigs of other proportions that the style experiment is repeated on.
 struct ProportionVariant {
   const char* name;
@@ -64,9 +54,6 @@ struct Expectation {
   std::optional<RootTrajectory> path;
   const ContactLabels* contacts = nullptr;  // nullptr: f_delta of the output's own hip.
   std::string style;
-  // The rig's size against the capture's (proportions.h): the posture judge, trained on the
-  // capture, sees positions divided by it.
-  double body_scale = 1.0;
 };
 
 RootTrajectory path_of(const HipVelocity& hip, const RootTrajectory& start, double speed = 1.0) {
@@ -158,8 +145,11 @@ class Table {
     auto [it, inserted] = velocities_[index].try_emplace(expect.style, joint_velocity_dimension());
     add_joint_velocities(m.features.values.data(), m.features.frames, &it->second);
     const bool recognised = prepared.ok() && stylizer_.classify_style(*prepared.value()).predicted == expect.style;
-    const int posture_verdict =
-        posture_->classify(expect.body_scale == 1.0 ? m.features : positions_divided(m.features, expect.body_scale));
+    // The posture judge learnt one rig, the capture's: it sees every output as the engine sees
+    // its inputs, at the capture's size and on its bone lengths, so that it judges the
+    // performance rather than the rig.
+    const PoseFeatures& judged = prepared.ok() ? prepared.value()->analysis.features : m.features;
+    const int posture_verdict = posture_->classify(judged);
     const auto& labels = stylizer_.style_labels();
     const bool posture_recognised = posture_verdict >= 0 && labels[posture_verdict] == expect.style;
     r.style_accuracy += recognised;
@@ -169,7 +159,7 @@ class Table {
     per_style[1] += recognised;
     per_style[2] += posture_recognised;
     if (posture_verdict >= 0) ++r.posture_verdicts[expect.style][labels[posture_verdict]];
-    const double spread = posture_spread_cm(m.features) / expect.body_scale;
+    const double spread = posture_spread_cm(judged);
     r.spread_by_style[expect.style] += spread;
     r.spread_cm += spread;
     r.samples += 1;
@@ -334,8 +324,14 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   const int reversed = table.kind_row("Time-reversed locomotion", kOurs);
   const int reversed_content = table.kind_row("Time-reversed locomotion", kContent);
   // Contact 1.0 where a timing can be transferred at all: both clips walk or run.
-  const int walking_timing = table.kind_row("Contact 1.0, locomotion from locomotion", kOurs);
-  const int walking_timing_content = table.kind_row("Contact 1.0, locomotion from locomotion", kContent);
+  // Contact 1.0 by what each clip of the pair does: the style clip's steps can only be taken
+  // where the content's path has room for them, so these four are told apart.
+  const auto timing_rows = [&](const std::string& kind) {
+    return std::pair{table.kind_row("Contact 1.0, " + kind, kOurs), table.kind_row("Contact 1.0, " + kind, kContent)};
+  };
+  const std::pair<int, int> timing_by_kind[2][2] = {
+      {timing_rows("locomotion from locomotion"), timing_rows("locomotion from in place")},
+      {timing_rows("in place from locomotion"), timing_rows("in place from in place")}};
   // The style experiment on rigs of other proportions: {Ours, Content unchanged} per variant.
   std::vector<std::pair<int, int>> proportion_rows;
   for (const ProportionVariant& v : kProportionVariants) {
@@ -386,10 +382,12 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
         projections.push_back({content, 1.0, std::nullopt});
         projected.push_back({in_place_projected, keep});
       }
-      if (!stands && path_length(s.analysis.root) >= kInPlacePathCm) {
+      {
+        const bool style_stands = path_length(s.analysis.root) < kInPlacePathCm;
+        const auto [timing_ours, timing_content] = timing_by_kind[stands][style_stands];
         const Expectation timing{content_path, &s.analysis.contacts, s.style};
-        add(walking_timing, {1, 1, 0}, 1, std::nullopt, timing);
-        table.measure(walking_timing_content, c.clip, timing);
+        add(timing_ours, {1, 1, 0}, 1, std::nullopt, timing);
+        table.measure(timing_content, c.clip, timing);
       }
       if (heading_change(content_path) > kSharpTurnRadians) {
         add(turns, {1, 0, 0}, 1, std::nullopt, keep);
@@ -403,13 +401,13 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
         made.push_back({std::move(content_clip), std::move(a.value()), c.style, c.content});
         const EvalClip& m = made.back();
         const Clip style_clip = with_proportions(s.clip, variant.body_scale, variant.limb_scale);
-        const Expectation e{m.analysis.root, &m.analysis.contacts, s.style, variant.body_scale};
+        const Expectation e{m.analysis.root, &m.analysis.contacts, s.style};
         const MotionInput style_input{style_clip, {}};
         requests.push_back({{m.clip, {}}, {style_input, ""}, std::nullopt, std::nullopt, {1, 0, 0}, 1});
         planned.push_back({proportion_rows[v].first, e});
         // The content as it is, judged against its own style: how well the judges know real
         // clips of these proportions.
-        table.measure(proportion_rows[v].second, m.clip, {m.analysis.root, &m.analysis.contacts, c.style, variant.body_scale});
+        table.measure(proportion_rows[v].second, m.clip, {m.analysis.root, &m.analysis.contacts, c.style});
       }
       if (!stands) {
         Clip back = time_reversed(c.clip);
@@ -574,7 +572,9 @@ std::string EvaluationReport::markdown() const {
   out << "\nThe style experiment (style 1.0) on rigs of other proportions made from the same clips"
          " (content and style alike): scaled as a whole, or with arms and legs shortened or"
          " lengthened (the root raised by the legs' change). XZ and Fv are in the rig's own cm; the"
-         " posture judge sees positions divided by the rig's scale. The first row is the capture's"
+         " posture judge, which learnt the capture's rig only, sees each clip moved onto the"
+         " capture's size and bone lengths (as the engine sees its inputs, core/motion/rig_proportions.h)."
+         " The first row is the capture's"
          " own proportions (the main table's Style 1.0 row).\n\n"
       << "| Rig | Method | clips | XZ (cm) | Path error (%) | SA | SA (posture) | Ct P | Ct R | Fv | Drift (cm) | Spread (cm) |\n"
       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
