@@ -51,8 +51,15 @@ torch::Tensor mean_over_found(const torch::Tensor& per_window, const torch::Tens
 }  // namespace
 
 torch::Tensor posture_loss(const torch::Tensor& statistics, const torch::Tensor& target_statistics,
-                           const torch::Tensor& weight) {
-  return mean_over_found((statistics - target_statistics).abs().mean({1, 2, 3}) / 10.0, weight);
+                           const torch::Tensor& weight, double spread_weight) {
+  torch::Tensor difference = (statistics - target_statistics).abs();
+  if (spread_weight != 1.0) {
+    // Statistic 0 is the mean, 1 the spread; the mean over both keeps weight 1's scale.
+    const torch::Tensor scale = torch::tensor({2.0 / (1.0 + spread_weight), 2.0 * spread_weight / (1.0 + spread_weight)},
+                                              difference.options()).view({1, 2, 1, 1});
+    difference = difference * scale;
+  }
+  return mean_over_found(difference.mean({1, 2, 3}) / 10.0, weight);
 }
 
 torch::Tensor gaussian_posture_loss(const torch::Tensor& statistics, const torch::Tensor& target_statistics,

@@ -32,9 +32,10 @@ torch::Tensor within_group_spread(const torch::Tensor& statistics, const torch::
                                   double floor_cm = 1.0);
 
 // Mean absolute difference of two windows' posture statistics (from PostureMeasure), in units of
-// 10 cm, averaged over the windows whose `weight` ([B], 0 or 1) is 1; 0 if none is.
+// 10 cm, averaged over the windows whose `weight` ([B], 0 or 1) is 1; 0 if none is. The spreads'
+// differences count `spread_weight` times the means'.
 torch::Tensor posture_loss(const torch::Tensor& statistics, const torch::Tensor& target_statistics,
-                           const torch::Tensor& weight);
+                           const torch::Tensor& weight, double spread_weight = 1.0);
 
 // The same windows' mean squared difference, each statistic in its own unit (`units`, [1, 2, J,
 // 3], from within_group_spread): a diagonal Gaussian's negative log-likelihood, up to constants.

@@ -23,8 +23,10 @@ const char* kUsage =
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
     "                         [--spread-weight F] [--style-weight F] [--posture-weight F]\n"
-    "                         [--posture-gaussian] [--bounce-from-style] [--foot-weight F]\n"
-    "                         [--timing-bounce-weight F] [--stride-speed-weight F]\n"
+    "                         [--posture-gaussian] [--posture-spread-weight F]\n"
+    "                         [--bounce-from-style] [--foot-weight F]\n"
+    "                         [--timing-bounce-weight F] [--timing-bounce-moving-only]\n"
+    "                         [--stride-speed-weight F]\n"
     "                         [--timing-weight F] [--init FILE] [--checkpoint-every N]\n"
     "                         [--log-every N] [--autocast-bf16]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
@@ -41,10 +43,13 @@ const char* kUsage =
     "    the target style (default 0); --posture-gaussian: that loss is the squared difference of each\n"
     "    posture statistic in units of its spread between performances of one content and style\n"
     "    (a Gaussian log-likelihood), instead of the mean absolute difference in cm;\n"
+    "    --posture-spread-weight: in that mean absolute difference, the spreads' differences\n"
+    "    count this many times the means' (default 1);\n"
     "    --bounce-from-style: the hip's vertical velocity is the style's (the posture loss\n"
     "    reaches it; H is held to the content's h on the ground channels only);\n"
     "    --timing-bounce-weight: on steps whose contact timing is the style clip's, H's vertical\n"
-    "    channel held to that clip's h (default 0); --stride-speed-weight: on those steps, the\n"
+    "    channel held to that clip's h (default 0); --timing-bounce-moving-only: that only where\n"
+    "    the content and the style clip both move; --stride-speed-weight: on those steps, the\n"
     "    ground speed over its window mean held to the style clip's (default 0);\n"
     "    --foot-weight: its planted-foot loss, feet still where\n"
     "    f_delta(H) says they touch (default 0); --timing-weight: L_ctt's weight, f_delta(H)\n"
@@ -137,8 +142,10 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
     else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
     else if (a == "--posture-gaussian") transfer_weights.posture_gaussian = true;
+    else if (a == "--posture-spread-weight" && has_value) transfer_weights.posture_spread = std::stod(args[++i]);
     else if (a == "--bounce-from-style") transfer_weights.bounce_from_style = true;
     else if (a == "--timing-bounce-weight" && has_value) transfer_weights.timing_bounce = std::stod(args[++i]);
+    else if (a == "--timing-bounce-moving-only") transfer_weights.timing_bounce_moving_only = true;
     else if (a == "--stride-speed-weight" && has_value) transfer_weights.stride_speed = std::stod(args[++i]);
     else if (a == "--foot-weight" && has_value) transfer_weights.foot = std::stod(args[++i]);
     else if (a == "--timing-weight" && has_value) transfer_weights.timing = std::stod(args[++i]);

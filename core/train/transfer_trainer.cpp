@@ -15,6 +15,9 @@
 namespace motionstyle {
 namespace {
 
+// h's channels are x, y (up), z and the yaw rate: the hip's bounce is y.
+constexpr int64_t kVerticalChannel = 1;
+
 // A motion as the transfer network sees it: normalised features and hip velocity.
 struct Motion {
   torch::Tensor features;  // [B, T, F]
@@ -38,8 +41,10 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["style_weight"] = weights_.style;
     j["posture_weight"] = weights_.posture;
     j["posture_gaussian"] = weights_.posture_gaussian;
+    j["posture_spread"] = weights_.posture_spread;
     j["bounce_from_style"] = weights_.bounce_from_style;
     j["timing_bounce_weight"] = weights_.timing_bounce;
+    j["timing_bounce_moving_only"] = weights_.timing_bounce_moving_only;
     j["stride_speed_weight"] = weights_.stride_speed;
     j["foot_weight"] = weights_.foot;
     j["timing_weight"] = weights_.timing;
@@ -82,7 +87,11 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
                   {"ctt", ctt.item<double>()}};
     if (timing_from_style) {
       // Logged on these steps only, even at weight 0, so runs can be compared.
-      const torch::Tensor bounce = (out.hip.select(2, 1) - s.hip.select(2, 1)).pow(2).mean();
+      const torch::Tensor bounce_per_pair = (out.hip.select(2, kVerticalChannel) - s.hip.select(2, kVerticalChannel)).pow(2).mean(1);
+      const torch::Tensor bounce_pairs = weights_.timing_bounce_moving_only
+                                             ? pairs_that_both_move(s.hip * hip_scale_, c.hip * hip_scale_)
+                                             : torch::ones_like(bounce_per_pair);
+      const torch::Tensor bounce = (bounce_per_pair * bounce_pairs).sum() / bounce_pairs.sum().clamp_min(1.0);
       if (weights_.timing_bounce > 0) total = total + weights_.timing_bounce * bounce;
       losses.emplace_back("timing_bounce", bounce.item<double>());
       const torch::Tensor stride = stride_speed_loss(out.hip * hip_scale_, s.hip * hip_scale_, c.hip * hip_scale_);
@@ -103,7 +112,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       const torch::Tensor posture =
           weights_.posture_gaussian
               ? gaussian_posture_loss(posed_statistics, target_statistics, found, posture_units(data))
-              : posture_loss(posed_statistics, target_statistics, found);
+              : posture_loss(posed_statistics, target_statistics, found, weights_.posture_spread);
       if (weights_.posture > 0) total = total + weights_.posture * posture;
       losses.emplace_back("posture", posture.item<double>());
       const torch::Tensor foot = planted_foot_loss(foot_speed(data).speeds(posed), contact_probability(out.hip));
@@ -191,7 +200,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   torch::Tensor posture_hip(const torch::Tensor& hip) const {
     if (!weights_.bounce_from_style) return hip.detach();
     const torch::Tensor vertical = torch::zeros({1, 1, hip.size(2)});
-    vertical[0][0][1] = 1.0;
+    vertical[0][0][kVerticalChannel] = 1.0;
     return hip.detach() * (1 - vertical) + hip * vertical;
   }
 

@@ -25,6 +25,10 @@ struct TransferLossWeights {
   // a classifier of style would weigh it), not the mean absolute difference in cm. L1 pushes every
   // statistic equally, so it leaves the few large errors (a hand's range) for last.
   bool posture_gaussian = false;
+  // How much the spreads' differences count against the means' in the L1 posture loss: styles
+  // differ in range of motion (a hand's swing) as much as in mean pose, and the outputs' range
+  // falls short of the real clips' for most styles (docs/EVALUATION.md).
+  double posture_spread = 1.0;
   // The hip's height (H's vertical channel) is the style's: the posture loss reaches it (the
   // ground channels stay detached), and H is pulled toward the content's h on the ground
   // channels only. The path and the contact timing keep their own losses.
@@ -33,6 +37,10 @@ struct TransferLossWeights {
   // that clip's h with this weight. The hip's bounce marks the steps, so this supervises the
   // timing directly where f_delta alone lets touch-downs flicker.
   double timing_bounce = 0.0;
+  // That hold only on the pairs where the content and the style clip both move
+  // (pairs_that_both_move): where one stands, the style clip's bounce marks steps the content's
+  // path cannot take, or none where it must.
+  bool timing_bounce_moving_only = false;
   // > 0: on those steps, the ground speed's profile within the window (speed over its window
   // mean) is held to the style clip's, for pairs where both move. The path loss keeps the
   // integral; the profile is how the style paces a stride.

@@ -34,6 +34,20 @@ TEST(PostureLoss, AveragesOverFoundWindowsInTensOfCm) {
   EXPECT_FLOAT_EQ(posture_loss(a, b, torch::zeros({2})).item<float>(), 0.f);
 }
 
+TEST(PostureLoss, WeighsTheSpreadsAgainstTheMeans) {
+  const torch::Tensor a = torch::zeros({1, 2, kJoints, 3});
+  torch::Tensor spread_off = torch::zeros({1, 2, kJoints, 3}), mean_off = torch::zeros({1, 2, kJoints, 3});
+  spread_off[0][1].fill_(5.f);  // The spreads 5 cm off, the means right.
+  mean_off[0][0].fill_(5.f);
+  const torch::Tensor found = torch::ones({1});
+  // Weight 1: half the statistics 5 cm off, 0.25 in tens of cm.
+  EXPECT_FLOAT_EQ(posture_loss(a, spread_off, found).item<float>(), 0.25f);
+  EXPECT_FLOAT_EQ(posture_loss(a, spread_off, found, 3.0).item<float>(), 0.25f * 1.5f);
+  EXPECT_FLOAT_EQ(posture_loss(a, mean_off, found, 3.0).item<float>(), 0.25f * 0.5f);
+  // Every statistic off alike: the same as weight 1, whatever the weight.
+  EXPECT_FLOAT_EQ(posture_loss(a, spread_off + mean_off, found, 3.0).item<float>(), 0.5f);
+}
+
 TEST(WithinGroupSpread, PoolsTheSpreadAboutEachGroupsOwnMean) {
   // Two groups far apart (0 and 100 cm) whose members differ by +-3 cm: the spread between
   // groups must not count. Pooled: 4 windows, 2 means, sum of squares 4 * 9 -> sqrt(36 / 2).

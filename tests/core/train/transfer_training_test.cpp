@@ -3,6 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
+
+#include <nlohmann/json.hpp>
 
 #include "core/nn/model_options.h"
 #include "core/nn/hip_path.h"
@@ -48,18 +51,28 @@ TEST(TransferNet, MixingCodesInterpolatesEachFactorAlone) {
   EXPECT_EQ(out.latent.sizes(), (std::vector<int64_t>{1, 4, 32}));
 }
 
-TEST(Training, TransferNetLossFallsAgainstFrozenModels) {
-  // A tiny frozen bundle built from the sample clips' statistics.
-  const fs::path root = fs::path(motionstyle::testing::scratch_dir()) / "motionstyle_transfer";
-  fs::remove_all(root);
-  fs::create_directories(root / "layout" / "data");
-  for (const std::string& name : testing::sample_names()) {
-    fs::copy_file(testing::sample_path(name), root / "layout" / "data" / (name + ".bvh"));
+// A tiny frozen bundle built from the sample clips' statistics, with the sample clips as data.
+struct TinyTransferSetup {
+  fs::path root;
+  std::unique_ptr<TrainingSet> data;
+  std::shared_ptr<const nn::ModelBundle> frozen;
+  std::string models;
+  nn::TransferNetOptions options;
+};
+
+TinyTransferSetup tiny_transfer_setup(const std::string& name) {
+  TinyTransferSetup t;
+  t.root = fs::path(motionstyle::testing::scratch_dir()) / name;
+  fs::remove_all(t.root);
+  fs::create_directories(t.root / "layout" / "data");
+  for (const std::string& clip : testing::sample_names()) {
+    fs::copy_file(testing::sample_path(clip), t.root / "layout" / "data" / (clip + ".bvh"));
   }
-  auto cache = build_feature_cache(index_bandai_namco((root / "layout").string()).value(), 2).value();
+  auto cache = build_feature_cache(index_bandai_namco((t.root / "layout").string()).value(), 2).value();
   cache.clips[0].split = Split::kValidation;
   cache.clips[5].split = Split::kValidation;
-  const TrainingSet data(std::move(cache), 60);
+  t.data = std::make_unique<TrainingSet>(std::move(cache), 60);
+  const TrainingSet& data = *t.data;
   nn::ContactNet contact;
   nn::ManifoldOptions mo;
   mo.model_dim = 32;
@@ -70,20 +83,86 @@ TEST(Training, TransferNetLossFallsAgainstFrozenModels) {
   nn::StyleClassifierOptions so;
   so.styles = static_cast<int64_t>(data.cache().styles.size());
   nn::StyleClassifier classifier(so);
-  const std::string models = (root / "models").string();
-  fs::create_directories(models);
-  ASSERT_TRUE(nn::save_checkpoint(models + "/contact_net.ckpt", checkpoint_info_for(data, "contact_net", nn::to_json(contact->options())), *contact).ok());
-  ASSERT_TRUE(nn::save_checkpoint(models + "/manifold.ckpt", checkpoint_info_for(data, "manifold", nn::to_json(mo)), *manifold).ok());
-  ASSERT_TRUE(nn::save_checkpoint(models + "/style_classifier.ckpt", checkpoint_info_for(data, "style_classifier", nn::to_json(so)), *classifier).ok());
-  auto frozen = nn::ModelBundle::Load(models);
-  ASSERT_TRUE(frozen.ok()) << frozen.message();
+  t.models = (t.root / "models").string();
+  fs::create_directories(t.models);
+  const auto saved = [](const Status& s) {
+    if (!s.ok()) throw std::runtime_error(s.message());
+  };
+  saved(nn::save_checkpoint(t.models + "/contact_net.ckpt", checkpoint_info_for(data, "contact_net", nn::to_json(contact->options())), *contact));
+  saved(nn::save_checkpoint(t.models + "/manifold.ckpt", checkpoint_info_for(data, "manifold", nn::to_json(mo)), *manifold));
+  saved(nn::save_checkpoint(t.models + "/style_classifier.ckpt", checkpoint_info_for(data, "style_classifier", nn::to_json(so)), *classifier));
+  auto frozen = nn::ModelBundle::Load(t.models);
+  if (!frozen.ok()) throw std::runtime_error(frozen.message());
+  t.frozen = frozen.value();
+  t.options.model_dim = 32;
+  t.options.feedforward = 64;
+  t.options.layers = 1;
+  t.options.style_dim = 32;
+  t.options.code_channels = 16;
+  return t;
+}
 
-  nn::TransferNetOptions to;
-  to.model_dim = 32;
-  to.feedforward = 64;
-  to.layers = 1;
-  to.style_dim = 32;
-  to.code_channels = 16;
+double named(const Losses& losses, const std::string& name) {
+  for (const auto& [key, value] : losses) {
+    if (key == name) return value;
+  }
+  ADD_FAILURE() << "no loss named " << name;
+  return 0;
+}
+
+// The optional terms are logged at any weight, and each enters the total at its weight: a flag
+// the trainer parsed but never added would leave the total unchanged.
+TEST(Training, TransferNetAddsEachOptionalTermAtItsWeight) {
+  const TinyTransferSetup t = tiny_transfer_setup("motionstyle_transfer_terms");
+  const auto two_steps = [&](const TransferLossWeights& weights) {
+    torch::manual_seed(7);
+    auto trainer = make_transfer_net_trainer(t.options, t.frozen, weights);
+    std::mt19937 rng(3);
+    std::vector<std::pair<double, Losses>> steps;
+    for (int i = 0; i < 2; ++i) {  // The first takes the content's timing, the second the style's.
+      auto [total, losses] = trainer->loss(*t.data, rng, 8, 0.0);
+      steps.emplace_back(total.item<double>(), losses);
+    }
+    return std::pair{steps, nlohmann::json::parse(trainer->hyper_parameters())};
+  };
+  const auto [plain, plain_parameters] = two_steps({});
+  TransferLossWeights weighted;
+  weighted.timing_bounce = 2.0;
+  weighted.stride_speed = 3.0;
+  const auto [with_terms, parameters] = two_steps(weighted);
+  EXPECT_DOUBLE_EQ(parameters["timing_bounce_weight"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(parameters["stride_speed_weight"].get<double>(), 3.0);
+  // The content's timing: neither term applies.
+  EXPECT_NEAR(with_terms[0].first, plain[0].first, 1e-5);
+  const Losses& style_step = plain[1].second;
+  const double added = 2.0 * named(style_step, "timing_bounce") + 3.0 * named(style_step, "stride_speed");
+  ASSERT_GT(added, 1e-4);
+  EXPECT_NEAR(with_terms[1].first - plain[1].first, added, 1e-4 * (1.0 + added));
+
+  // Held on moving pairs only, the bounce term averages over fewer pairs, or is 0 with none.
+  TransferLossWeights moving = weighted;
+  moving.timing_bounce_moving_only = true;
+  const auto [masked, masked_parameters] = two_steps(moving);
+  EXPECT_TRUE(masked_parameters["timing_bounce_moving_only"].get<bool>());
+  EXPECT_NEAR(named(masked[1].second, "stride_speed"), named(style_step, "stride_speed"), 1e-6);
+  EXPECT_NEAR(masked[1].first - plain[1].first,
+              2.0 * named(masked[1].second, "timing_bounce") + 3.0 * named(style_step, "stride_speed"), 1e-4 * (1.0 + added));
+
+  // The posture loss's spread weight changes the posture term, and is recorded.
+  TransferLossWeights spread;
+  spread.posture_spread = 3.0;
+  const auto [spread_steps, spread_parameters] = two_steps(spread);
+  EXPECT_DOUBLE_EQ(spread_parameters["posture_spread"].get<double>(), 3.0);
+  EXPECT_GT(std::fabs(named(spread_steps[0].second, "posture") - named(plain[0].second, "posture")), 1e-6);
+}
+
+TEST(Training, TransferNetLossFallsAgainstFrozenModels) {
+  const TinyTransferSetup t = tiny_transfer_setup("motionstyle_transfer");
+  const TrainingSet& data = *t.data;
+  const std::string& models = t.models;
+  const fs::path& root = t.root;
+  const nn::TransferNetOptions& to = t.options;
+  auto frozen = t.frozen;
   TrainerOptions o;
   o.work_dir = (root / "work").string();
   o.out_dir = models;
@@ -91,7 +170,7 @@ TEST(Training, TransferNetLossFallsAgainstFrozenModels) {
   o.batch = 8;
   o.log_every = 5;
   o.learning_rate = 2e-3;
-  auto trainer = make_transfer_net_trainer(to, frozen.value());
+  auto trainer = make_transfer_net_trainer(to, frozen);
   auto metrics = run_training(*trainer, data, o);
   ASSERT_TRUE(metrics.ok()) << metrics.message();
   EXPECT_NE(metrics.value().find("style_accuracy"), std::string::npos);
@@ -108,7 +187,7 @@ TEST(Training, TransferNetLossFallsAgainstFrozenModels) {
   auto reloaded = nn::ModelBundle::Load(models);
   ASSERT_TRUE(reloaded.ok()) << reloaded.message();
   EXPECT_FALSE(reloaded.value()->transfer_net().is_empty());
-  for (const auto& p : frozen.value()->manifold()->named_parameters()) {
+  for (const auto& p : frozen->manifold()->named_parameters()) {
     EXPECT_TRUE(torch::equal(p.value(), reloaded.value()->manifold()->named_parameters()[p.key()])) << p.key();
   }
 }
