@@ -13,12 +13,14 @@ namespace {
 
 const char* kUsage =
     "usage: motionstyle-eval --data PATH [--models DIR] [--seconds S] [--limit N] [--seed N]\n"
-    "                        [--threads N] [--out FILE] [--no-foot-lock]\n"
+    "                        [--pairings N] [--threads N] [--out FILE] [--no-foot-lock]\n"
     "                        [--no-path-correction] [--no-reversal] [--precision P]\n"
     "                        [--no-contact-editing] [--pictures DIR]\n"
     "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
     "  validation clip of at least S seconds (default 3) is cut to S seconds and restyled by\n"
-    "  another validation clip of another style; FMD is against the training clips of the\n"
+    "  another validation clip of another style (--pairings N: N times, drawn with --seed and\n"
+    "  the N - 1 seeds after it; judge training runs on 3 or more, as one pairing moves a\n"
+    "  style's figure by +-0.1); FMD is against the training clips of the\n"
     "  target style. Prints the table; --out also writes it to FILE. --no-foot-lock: the\n"
     "  manifold's decoded feet as they are (StylizerOptions::lock_feet off).\n"
     "  --no-path-correction: the transfer network's hip velocity as predicted\n"
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     else if (a == "--seconds" && has_value) options.seconds = std::stod(argv[++i]);
     else if (a == "--limit" && has_value) options.limit = std::stoi(argv[++i]);
     else if (a == "--seed" && has_value) options.seed = static_cast<unsigned>(std::stoul(argv[++i]));
+    else if (a == "--pairings" && has_value) options.pairings = std::stoi(argv[++i]);
     else if (a == "--threads" && has_value) threads = std::stoi(argv[++i]);
     else if (a == "--out" && has_value) out = argv[++i];
     else if (a == "--no-foot-lock") engine.lock_feet = false;

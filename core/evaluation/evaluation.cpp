@@ -273,22 +273,27 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   if (validation.size() < 2) return Status::Error("fewer than two validation clips of the required length");
 
   // Pairs: each validation clip as content, styled by the next one (in a shuffled order) of
-  // another style.
-  std::vector<int> order(validation.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::mt19937 rng(options.seed);
-  std::shuffle(order.begin(), order.end(), rng);
+  // another style; with several pairings, once per pairing, each shuffled by its own seed.
   std::vector<std::pair<int, int>> pairs;
-  for (size_t k = 0; k < order.size(); ++k) {
-    for (size_t step = 1; step < order.size(); ++step) {
-      const int s = order[(k + step) % order.size()];
-      if (validation[s].style != validation[order[k]].style) {
-        pairs.emplace_back(order[k], s);
-        break;
+  size_t first_pairing = 0;  // The first pairing's pairs: contact editing needs each content once.
+  for (int pairing = 0; pairing < std::max(1, options.pairings); ++pairing) {
+    std::vector<int> order(validation.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::mt19937 rng(options.seed + static_cast<unsigned>(pairing));
+    std::shuffle(order.begin(), order.end(), rng);
+    for (size_t k = 0; k < order.size(); ++k) {
+      for (size_t step = 1; step < order.size(); ++step) {
+        const int s = order[(k + step) % order.size()];
+        if (validation[s].style != validation[order[k]].style) {
+          pairs.emplace_back(order[k], s);
+          break;
+        }
       }
     }
+    if (pairing == 0) first_pairing = pairs.size();
   }
   if (options.limit > 0 && static_cast<int>(pairs.size()) > options.limit) pairs.resize(options.limit);
+  first_pairing = std::min(first_pairing, pairs.size());
 
   Table table(stylizer, &training, &posture);
   // Rows in the order of the table.
@@ -455,7 +460,10 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   EvaluationReport report;
   if (options.contact_editing) {
     std::vector<EditingClip> contents;
-    for (const auto& [content, style] : pairs) contents.push_back({&validation[content].clip, &validation[content].analysis.contacts});
+    for (size_t p = 0; p < first_pairing; ++p) {
+      const EvalClip& content = validation[pairs[p].first];
+      contents.push_back({&content.clip, &content.analysis.contacts});
+    }
     auto editing = evaluate_contact_editing(stylizer, contents);
     if (!editing.ok()) return editing.status();
     report.editing = std::move(editing).value();

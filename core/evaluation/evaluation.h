@@ -28,6 +28,9 @@ struct EvaluationOptions {
   double seconds = 3.0;  // Every content and style clip is cut to its first this many seconds.
   int limit = 0;         // Pairs to evaluate; 0 = one per validation clip.
   unsigned seed = 1;     // Which clip styles which.
+  // Each content restyled this many times, by clips drawn with seeds seed, seed + 1, ...: the
+  // per-style figures rest on a few dozen clips each, and one pairing moves them by +-0.1.
+  int pairings = 1;
   int requests_per_batch = 16;
   bool contact_editing = true;  // Also run the contact-editing experiments (contact_editing_eval.h).
   std::string pictures_dir;     // When set, a few transfers are drawn there (eval_pictures.h).
