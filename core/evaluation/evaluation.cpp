@@ -328,7 +328,6 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   const int turns_content = table.kind_row("Sharp turns", kContent);
   const int reversed = table.kind_row("Time-reversed locomotion", kOurs);
   const int reversed_content = table.kind_row("Time-reversed locomotion", kContent);
-  // Contact 1.0 where a timing can be transferred at all: both clips walk or run.
   // Contact 1.0 by what each clip of the pair does: the style clip's steps can only be taken
   // where the content's path has room for them, so these four are told apart.
   const auto timing_rows = [&](const std::string& kind) {

@@ -22,10 +22,8 @@ Result<ClipAnalysis> analyse_clip(const Clip& clip, const JointNameMap& names,
     for (Vec3& p : a.poses.positions) p = p * position_scale;
   }
   if (model_proportions) {
-    auto own = rig_proportions(*a.clip.skeleton, names);
-    if (!own.ok()) return own.status();
-    relay_on_proportions(&a.poses, *a.clip.skeleton, feature_joints.value(), own.value(), position_scale,
-                         *model_proportions);
+    Status moved = move_onto_proportions(&a.poses, *a.clip.skeleton, names, position_scale, *model_proportions);
+    if (!moved.ok()) return moved;
   }
   a.root = compute_root_trajectory(a.poses, a.body, a.clip.frame_time);
   a.hip = compute_hip_velocity(a.poses, a.body, a.root);

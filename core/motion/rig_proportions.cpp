@@ -54,7 +54,7 @@ void relay_on_proportions(GlobalPoses* poses, const Skeleton& skeleton, const st
     if (same_bone && own_length > kShortestBone && model.length[s] > kShortestBone) stretch[s] = model.length[s] / own_length;
   }
 
-  // The capture's own rig, or one scaled as a whole: nothing to move.
+  // The capture's own rig: nothing to move.
   if (std::all_of(stretch.begin(), stretch.end(), [](double s) { return s == 1.0; })) return;
 
   const int joints = poses->joints;
@@ -74,6 +74,16 @@ void relay_on_proportions(GlobalPoses* poses, const Skeleton& skeleton, const st
       }
     }
   }
+}
+
+Status move_onto_proportions(GlobalPoses* poses, const Skeleton& skeleton, const JointNameMap& names,
+                             double position_scale, const RigProportions& model) {
+  auto own = rig_proportions(skeleton, names);
+  if (!own.ok()) return own.status();
+  auto feature_joints = resolve_joints(skeleton, feature_joint_names(), names);
+  if (!feature_joints.ok()) return feature_joints.status();
+  relay_on_proportions(poses, skeleton, feature_joints.value(), own.value(), position_scale, model);
+  return Status::Ok();
 }
 
 }  // namespace motionstyle

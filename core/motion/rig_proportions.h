@@ -30,4 +30,9 @@ Result<RigProportions> rig_proportions(const Skeleton& skeleton, const JointName
 void relay_on_proportions(GlobalPoses* poses, const Skeleton& skeleton, const std::vector<int>& feature_joints,
                           const RigProportions& own, double position_scale, const RigProportions& model);
 
+// The same, finding `skeleton`'s own proportions and feature joints through `names` first; fails
+// naming the missing joints.
+Status move_onto_proportions(GlobalPoses* poses, const Skeleton& skeleton, const JointNameMap& names,
+                             double position_scale, const RigProportions& model);
+
 }  // namespace motionstyle

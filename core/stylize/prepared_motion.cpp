@@ -85,12 +85,8 @@ Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap&
   GlobalPoses poses = forward_kinematics(clip);
   for (Vec3& p : poses.positions) p = p * position_scale;
   if (model_proportions) {
-    auto own = rig_proportions(*clip.skeleton, names);
-    if (!own.ok()) return own.status();
-    auto feature_joints = resolve_joints(*clip.skeleton, feature_joint_names(), names);
-    if (!feature_joints.ok()) return feature_joints.status();
-    relay_on_proportions(&poses, *clip.skeleton, feature_joints.value(), own.value(), position_scale,
-                         *model_proportions);
+    Status moved = move_onto_proportions(&poses, *clip.skeleton, names, position_scale, *model_proportions);
+    if (!moved.ok()) return moved;
   }
   return detect_contacts(poses, body.value(), clip.frame_time);
 }

@@ -52,13 +52,10 @@ torch::Tensor mean_over_found(const torch::Tensor& per_window, const torch::Tens
 
 torch::Tensor posture_loss(const torch::Tensor& statistics, const torch::Tensor& target_statistics,
                            const torch::Tensor& weight, double spread_weight) {
-  torch::Tensor difference = (statistics - target_statistics).abs();
-  if (spread_weight != 1.0) {
-    // Statistic 0 is the mean, 1 the spread; the mean over both keeps weight 1's scale.
-    const torch::Tensor scale = torch::tensor({2.0 / (1.0 + spread_weight), 2.0 * spread_weight / (1.0 + spread_weight)},
-                                              difference.options()).view({1, 2, 1, 1});
-    difference = difference * scale;
-  }
+  // Statistic 0 is the mean, 1 the spread; the two factors average 1, so weight 1 is plain L1.
+  const torch::Tensor factors = torch::tensor({2.0 / (1.0 + spread_weight), 2.0 * spread_weight / (1.0 + spread_weight)},
+                                              statistics.options()).view({1, 2, 1, 1});
+  const torch::Tensor difference = (statistics - target_statistics).abs() * factors;
   return mean_over_found(difference.mean({1, 2, 3}) / 10.0, weight);
 }
 
