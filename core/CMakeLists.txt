@@ -56,6 +56,7 @@ add_library(motionstyle_core
   nn/threads.cpp
   nn/transfer_net.cpp
   train/foot_contact_loss.cpp
+  train/manifold_probe.cpp
   train/model_report.cpp
   train/model_trainers.cpp
   train/posture_loss.cpp

@@ -43,12 +43,13 @@ add_executable(motionstyle_nn_tests
   core/nn/inference_transformer_test.cpp
   core/nn/model_bundle_test.cpp
   core/nn/precision_test.cpp
+  core/train/manifold_probe_test.cpp
   core/train/posture_loss_test.cpp
   core/train/stride_speed_loss_test.cpp
   core/train/training_test.cpp
   core/train/transfer_training_test.cpp
 )
-target_link_libraries(motionstyle_nn_tests PRIVATE motionstyle_core GTest::gtest GTest::gtest_main)
+target_link_libraries(motionstyle_nn_tests PRIVATE motionstyle_core nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(motionstyle_nn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(motionstyle_nn_tests PRIVATE MOTIONSTYLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_precompile_headers(motionstyle_nn_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/nn/torch_pch.h)

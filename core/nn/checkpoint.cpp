@@ -191,4 +191,70 @@ Status load_checkpoint_weights(const CheckpointFile& file, const std::string& ex
   return Status::Ok();
 }
 
+namespace {
+
+// Module::load with the tensors and submodules `archive` lacks left as they are. Returns how
+// many tensors were read.
+size_t load_present(torch::nn::Module& module, torch::serialize::InputArchive& archive,
+                    const std::string& prefix, std::vector<std::string>* missing) {
+  size_t read = 0;
+  const auto read_tensor = [&](const std::string& name, torch::Tensor& tensor, bool is_buffer) {
+    const std::vector<int64_t> shape = tensor.sizes().vec();
+    torch::Tensor stored;
+    if (!archive.try_read(name, stored, is_buffer)) {
+      missing->push_back(prefix + name);
+      return;
+    }
+    if (stored.sizes().vec() != shape) {
+      throw std::runtime_error(prefix + name + " has shape " + c10::str(stored.sizes()) + " in the file, " +
+                               c10::str(c10::IntArrayRef(shape)) + " in the model");
+    }
+    torch::NoGradGuard no_grad;
+    tensor.copy_(stored);
+    ++read;
+  };
+  for (auto& p : module.named_parameters(/*recurse=*/false)) read_tensor(p.key(), p.value(), false);
+  for (auto& b : module.named_buffers(/*recurse=*/false)) read_tensor(b.key(), b.value(), true);
+  for (const auto& child : module.named_children()) {
+    torch::serialize::InputArchive child_archive;
+    if (!archive.try_read(child.key(), child_archive)) {
+      for (const auto& p : child.value()->named_parameters()) missing->push_back(prefix + child.key() + "." + p.key());
+      continue;
+    }
+    read += load_present(*child.value(), child_archive, prefix + child.key() + ".", missing);
+  }
+  // A file with tensors the model lacks is another model, not a smaller one of this kind.
+  for (const std::string& key : archive.keys()) {
+    bool known = false;
+    for (const auto& p : module.named_parameters(false)) known = known || p.key() == key;
+    for (const auto& b : module.named_buffers(false)) known = known || b.key() == key;
+    for (const auto& c : module.named_children()) known = known || c.key() == key;
+    if (!known) throw std::runtime_error(prefix + key + " is in the file but not in the model");
+  }
+  return read;
+}
+
+}  // namespace
+
+Result<std::vector<std::string>> load_checkpoint_weights_into_larger(const std::string& path,
+                                                                      const std::string& expected_tag,
+                                                                      torch::nn::Module& module) {
+  auto file = read_checkpoint(path);
+  if (!file.ok()) return file.status();
+  if (file.value().info.tag != expected_tag) {
+    return Status::Error(path + " holds a " + file.value().info.tag + " model, not a " + expected_tag);
+  }
+  std::vector<std::string> missing;
+  try {
+    torch::serialize::InputArchive archive;
+    archive.load_from(file.value().weights.data(), file.value().weights.size());
+    load_present(module, archive, "", &missing);
+  } catch (const std::exception& e) {
+    std::string reason = e.what();
+    reason = reason.substr(0, reason.find('\n'));
+    return Status::Error(path + ": the weights do not fit the model (" + reason + ")");
+  }
+  return missing;
+}
+
 }  // namespace motionstyle::nn

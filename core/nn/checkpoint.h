@@ -57,4 +57,11 @@ Status load_checkpoint_weights(const std::string& path, const std::string& expec
 Status load_checkpoint_weights(const CheckpointFile& file, const std::string& expected_tag,
                                torch::nn::Module& module);
 
+// For fine-tuning a larger model from a smaller one's file: every tensor the file holds is
+// loaded (shapes checked), and those it lacks keep their initialisation; their names are
+// returned. The file must not hold tensors the model lacks.
+Result<std::vector<std::string>> load_checkpoint_weights_into_larger(const std::string& path,
+                                                                      const std::string& expected_tag,
+                                                                      torch::nn::Module& module);
+
 }  // namespace motionstyle::nn

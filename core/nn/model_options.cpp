@@ -50,7 +50,8 @@ std::string to_json(const TransferNetOptions& o) {
                         {"model_dim", o.model_dim},         {"heads", o.heads},
                         {"layers", o.layers},               {"feedforward", o.feedforward},
                         {"latent_tokens", o.latent_tokens}, {"latent_dim", o.latent_dim},
-                        {"max_frames", o.max_frames},       {"dropout", o.dropout}}
+                        {"max_frames", o.max_frames},       {"dropout", o.dropout},
+                        {"style_to_output", o.style_to_output}}
       .dump();
 }
 
@@ -68,6 +69,7 @@ Result<TransferNetOptions> transfer_net_options_from_json(const std::string& tex
     j.at("latent_dim").get_to(o.latent_dim);
     j.at("max_frames").get_to(o.max_frames);
     j.at("dropout").get_to(o.dropout);
+    o.style_to_output = j.value("style_to_output", false);  // Absent in files made before it.
   });
 }
 

@@ -31,6 +31,14 @@ TransferNetImpl::TransferNetImpl(const TransferNetOptions& o) : options_(o) {
   positions_ = register_module("positions", PositionalEncoding(o.model_dim, o.max_frames));
   hip_head_ = register_module("hip_head", torch::nn::Linear(o.model_dim, o.hip_channels));
   latent_head_ = register_module("latent_head", torch::nn::Linear(o.model_dim, o.latent_dim));
+  if (o.style_to_output) {
+    // Zero at first, so a model fine-tuned from one without these starts where that one was.
+    style_to_output_ = register_module("style_to_output", torch::nn::Linear(o.style_dim, 2 * o.model_dim));
+    style_to_latent_ = register_module("style_to_latent", torch::nn::Linear(o.style_dim, o.latent_tokens * o.latent_dim));
+    torch::NoGradGuard no_grad;
+    for (auto& p : style_to_output_->parameters()) p.zero_();
+    for (auto& p : style_to_latent_->parameters()) p.zero_();
+  }
 }
 
 torch::Tensor TransferNetImpl::encode_style(const torch::Tensor& features) {
@@ -61,11 +69,18 @@ TransferOutput TransferNetImpl::decode(const TransferCodes& codes, int64_t frame
              .mode(torch::kLinear).align_corners(false));                 // [B, D, T]
   x = positions_(x.permute({2, 0, 1}));                                    // [T, B, D]
   x = is_training() ? transformer_(x) : run_encoder(transformer_, x);
+  if (options_.style_to_output) {
+    const torch::Tensor film = style_to_output_(codes.style).unsqueeze(0);  // [1, B, 2D]
+    x = x * (1 + film.slice(2, 0, d)) + film.slice(2, d, 2 * d);
+  }
   TransferOutput out;
   out.hip = hip_head_(x).transpose(0, 1);                                  // [B, T, 4]
   const torch::Tensor tokens =
       torch::adaptive_avg_pool1d(x.permute({1, 2, 0}), options_.latent_tokens).transpose(1, 2);
   out.latent = latent_head_(tokens);                                       // [B, K, L]
+  if (options_.style_to_output) {
+    out.latent = out.latent + style_to_latent_(codes.style).view({-1, options_.latent_tokens, options_.latent_dim});
+  }
   return out;
 }
 

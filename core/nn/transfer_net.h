@@ -23,6 +23,13 @@ struct TransferNetOptions {
   int64_t latent_dim = 32;
   int64_t max_frames = 240;
   double dropout = 0.1;
+  // z_s also scales and shifts the transformer's output per channel and adds an offset to the
+  // latent, both zero at initialisation: through the two AdaINs alone the style reaches the
+  // latent only after the content's features have been mixed over time, and the outputs'
+  // posture stays near the average of a style (the manifold itself can carry it: a latent
+  // fitted to the real clip on the content's own h comes within 0.35 cm of its posture, the
+  // network within 1.25; `motionstyle-train probe`).
+  bool style_to_output = false;
 };
 
 // What the three encoders extract; each factor interpolates between two clips' codes.
@@ -58,6 +65,7 @@ class TransferNetImpl : public torch::nn::Module {
   torch::nn::TransformerEncoder transformer_{nullptr};
   PositionalEncoding positions_{nullptr};
   torch::nn::Linear hip_head_{nullptr}, latent_head_{nullptr};
+  torch::nn::Linear style_to_output_{nullptr}, style_to_latent_{nullptr};  // With style_to_output.
 };
 TORCH_MODULE(TransferNet);
 

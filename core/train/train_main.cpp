@@ -11,6 +11,7 @@
 #include "core/nn/model_bundle.h"
 #include "core/nn/allocator.h"
 #include "core/nn/threads.h"
+#include "core/train/manifold_probe.h"
 #include "core/train/model_report.h"
 #include "core/train/model_trainers.h"
 #include "core/train/transfer_trainer.h"
@@ -28,7 +29,7 @@ const char* kUsage =
     "                         [--timing-bounce-weight F] [--timing-bounce-moving-only]\n"
     "                         [--stride-speed-weight F]\n"
     "                         [--timing-weight F] [--init FILE] [--checkpoint-every N]\n"
-    "                         [--log-every N] [--autocast-bf16]\n"
+    "                         [--log-every N] [--autocast-bf16] [--style-to-output]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content. Writes the binary feature cache.\n"
     "  MODEL: contact_net | style_classifier | manifold | transfer_net (last: it needs the\n"
@@ -58,8 +59,14 @@ const char* kUsage =
     "    from 0. --checkpoint-every: steps between checkpoints with optimiser state (default\n"
     "    500). --autocast-bf16: run the\n"
     "    forward passes under CPU autocast to bfloat16 (measure first; fp32 is the default).\n"
+    "    --style-to-output: the transfer net's style also scales and shifts its transformer's\n"
+    "    output and offsets its latent (new layers, zero at first: --init from a model without\n"
+    "    them starts where that model was).\n"
     "  report --models DIR --cache FILE [--samples N]: the model card's figures on the\n"
-    "    validation split, as JSON.\n";
+    "    validation split, as JSON.\n"
+    "  probe --models DIR --cache FILE [--batches N] [--steps N]: how much of each style's\n"
+    "    posture the manifold can carry on another clip's hip velocity (the latent fitted to a\n"
+    "    real window of the content in the target style), as a markdown table.\n";
 
 int run_cache(const std::vector<std::string>& args) {
   std::string data, out;
@@ -125,6 +132,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
   int threads = 2;
   double beta = 1e-3, spread_weight = 0.0;
   TransferLossWeights transfer_weights;
+  nn::TransferNetOptions transfer_options;
   bool steps_given = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -153,6 +161,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--checkpoint-every" && has_value) options.checkpoint_every = std::stoi(args[++i]);
     else if (a == "--log-every" && has_value) options.log_every = std::stoi(args[++i]);
     else if (a == "--autocast-bf16") options.autocast_bf16 = true;
+    else if (a == "--style-to-output") transfer_options.style_to_output = true;
     else {
       std::cerr << "motionstyle-train " << model << ": unexpected argument '" << a << "'\n" << kUsage;
       return 2;
@@ -195,7 +204,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
       std::cerr << "motionstyle-train: the models in " << options.out_dir << " were trained on other data\n";
       return 1;
     }
-    trainer = make_transfer_net_trainer({}, frozen.value(), transfer_weights);
+    trainer = make_transfer_net_trainer(transfer_options, frozen.value(), transfer_weights);
     if (!steps_given) options.steps = 5000;
     options.batch = std::min(options.batch, 16);
     options.learning_rate = std::min(options.learning_rate, 5e-4);
@@ -248,6 +257,40 @@ int run_report(const std::vector<std::string>& args) {
   return 0;
 }
 
+int run_probe(const std::vector<std::string>& args) {
+  std::string models_dir = "models/default", cache_path;
+  ManifoldProbeOptions options;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--models" && i + 1 < args.size()) models_dir = args[++i];
+    else if (args[i] == "--cache" && i + 1 < args.size()) cache_path = args[++i];
+    else if (args[i] == "--batches" && i + 1 < args.size()) options.max_batches = std::stoi(args[++i]);
+    else if (args[i] == "--steps" && i + 1 < args.size()) options.steps = std::stoi(args[++i]);
+    else {
+      std::cerr << "motionstyle-train probe: unexpected argument '" << args[i] << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  nn::configure_allocator();
+  nn::configure_threads(1);
+  auto models = nn::ModelBundle::Load(models_dir);
+  if (!models.ok()) {
+    std::cerr << "motionstyle-train: " << models.message() << "\n";
+    return 1;
+  }
+  auto cache = load_feature_cache(cache_path);
+  if (!cache.ok()) {
+    std::cerr << "motionstyle-train: " << cache.message() << "\n";
+    return 1;
+  }
+  if (cache.value().data_hash != models.value()->data_hash()) {
+    std::cerr << "motionstyle-train: the models were trained on other data than " << cache_path << "\n";
+    return 1;
+  }
+  const TrainingSet data(std::move(cache).value(), models.value()->window());
+  std::printf("%s", probe_manifold_posture(*models.value(), data, options).c_str());
+  return 0;
+}
+
 }  // namespace
 }  // namespace motionstyle
 
@@ -256,6 +299,7 @@ int main(int argc, char** argv) {
   const std::string command = argc > 1 ? argv[1] : "";
   if (command == "cache") return motionstyle::run_cache(args);
   if (command == "report") return motionstyle::run_report(args);
+  if (command == "probe") return motionstyle::run_probe(args);
   if (command == "contact_net" || command == "style_classifier" || command == "manifold" ||
       command == "transfer_net") {
     return motionstyle::run_model(command, args);

@@ -79,8 +79,13 @@ Result<std::string> run_training(ModelTrainer& trainer, const TrainingSet& data,
     if (info.value().data_hash != data.cache().data_hash) {
       return Status::Error(options.init_weights + " was trained on other data (hash " + info.value().data_hash + ")");
     }
-    if (Status s = nn::load_checkpoint_weights(options.init_weights, trainer.tag(), trainer.module()); !s.ok()) {
-      return s;
+    // The model may have parts the file lacks (a fine-tune that adds them); they keep their
+    // initialisation.
+    auto missing = nn::load_checkpoint_weights_into_larger(options.init_weights, trainer.tag(), trainer.module());
+    if (!missing.ok()) return missing.status();
+    for (const std::string& name : missing.value()) {
+      std::fprintf(stderr, "%s: %s is not in %s; it keeps its initialisation\n", trainer.tag().c_str(),
+                   name.c_str(), options.init_weights.c_str());
     }
     std::fprintf(stderr, "%s: starting from the weights of %s (%lld steps there)\n", trainer.tag().c_str(),
                  options.init_weights.c_str(), static_cast<long long>(info.value().steps));
