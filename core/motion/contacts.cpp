@@ -15,7 +15,33 @@ double floor_height(const std::vector<double>& a, const std::vector<double>& b, 
   return heights[k];
 }
 
+// The interior runs of exactly `length` frames flipped, leftmost first, until none is left.
+void flip_runs_of(ContactLabels* labels, int foot, int length) {
+  const int frames = static_cast<int>(labels->size());
+  bool flipped = true;
+  while (flipped) {
+    flipped = false;
+    for (int begin = 0; begin < frames && !flipped;) {
+      int end = begin;
+      while (end < frames && (*labels)[end][foot] == (*labels)[begin][foot]) ++end;
+      if (begin > 0 && end < frames && end - begin == length) {
+        for (int f = begin; f < end; ++f) (*labels)[f][foot] = !(*labels)[f][foot];
+        flipped = true;
+      }
+      begin = end;
+    }
+  }
+}
+
 }  // namespace
+
+ContactLabels without_brief_runs(const ContactLabels& labels, int brief) {
+  ContactLabels out = labels;
+  for (int foot = 0; foot < 2; ++foot) {
+    for (int length = 1; length <= brief; ++length) flip_runs_of(&out, foot, length);
+  }
+  return out;
+}
 
 FootJoints foot_joints_from_poses(const GlobalPoses& poses, const BodyJoints& body) {
   const int joints[4] = {body.ankle_left, body.toe_left, body.ankle_right, body.toe_right};

@@ -28,6 +28,16 @@ struct ContactSegment {
   int frames() const { return end - begin; }
 };
 
+// Contact or air runs of at most this many frames (30 fps) are flicker, not steps: a walker's
+// stance lasts ~18 frames and its swing ~12, a sprinter's stance ~5.
+constexpr int kBriefRunFrames = 2;
+
+// `labels` with every run of at most `brief` frames that has neighbours on both sides flipped
+// to their state: shortest first, leftmost first, the runs recomputed after each flip (so a
+// gap of a frame inside a stance closes before a step of a frame next to it is dropped). Runs
+// at either end are kept: what lies beyond is not known.
+ContactLabels without_brief_runs(const ContactLabels& labels, int brief = kBriefRunFrames);
+
 // The runs in which `foot` (0 left, 1 right) touches, over the first `frames` frames of `labels`.
 std::vector<ContactSegment> contact_segments(const ContactLabels& labels, int foot, int frames);
 

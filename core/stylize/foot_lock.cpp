@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/motion/features.h"
 
@@ -11,6 +12,25 @@ namespace {
 // A segment is pinned only when the decoded ankle sits this close to the clip's floor on
 // average (cm): where f_delta says "planted" but the foot is in the air, pinning would drag it.
 constexpr double kMaxPlantedAnkleHeight = 6.0;
+// In a pinned stance the lower of the ankle and the toe is held at most this far above its
+// floor (cm): a decoded foot that hovers a few cm up through its stance reads, to any contact
+// detector, as steps broken by frames in the air.
+constexpr double kPlantedClearance = 1.0;
+// The floors as contact detection takes them (ContactThresholds::floor_percentile).
+constexpr double kFloorPercentile = 0.05;
+
+// The low percentile of one joint's height over both feet and every frame.
+double floor_of(const std::vector<Vec3>& tracked, int frames, int joints, int left, int right) {
+  std::vector<double> heights;
+  for (int f = 0; f < frames; ++f) {
+    heights.push_back(tracked[static_cast<size_t>(f) * joints + left].y);
+    heights.push_back(tracked[static_cast<size_t>(f) * joints + right].y);
+  }
+  if (heights.empty()) return 0;
+  const size_t k = static_cast<size_t>(kFloorPercentile * (heights.size() - 1));
+  std::nth_element(heights.begin(), heights.begin() + k, heights.end());
+  return heights[k];
+}
 
 int slot_of(const char* joint) {
   const auto& names = feature_joint_names();
@@ -25,6 +45,8 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
   const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
   double floor = 1e300;
   for (int f = 0; f < frames; ++f) floor = std::min({floor, at(f, feet[0][0]).y, at(f, feet[1][0]).y});
+  const double ankle_floor = floor_of(*tracked, frames, joints, feet[0][0], feet[1][0]);
+  const double toe_floor = floor_of(*tracked, frames, joints, feet[0][1], feet[1][1]);
 
   for (int foot = 0; foot < 2; ++foot) {
     for (const ContactSegment& segment : contact_segments(planted, foot, frames)) {
@@ -32,6 +54,18 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
       double height = 0;
       for (int f = start; f <= end; ++f) height += at(f, feet[foot][0]).y - floor;
       if (height / segment.frames() > kMaxPlantedAnkleHeight) continue;
+      // How far the foot comes down at each frame of the stance, eased in and out like the pin.
+      std::vector<double> lowering(static_cast<size_t>(segment.frames()));
+      for (int f = start; f <= end; ++f) {
+        const double above = std::min(at(f, feet[foot][0]).y - ankle_floor, at(f, feet[foot][1]).y - toe_floor);
+        lowering[f - start] = std::max(0.0, above - kPlantedClearance);
+      }
+      for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
+        const int outside = f < start ? start - f : f > end ? f - end : 0;
+        const double weight = 1.0 - static_cast<double>(outside) / (kFootLockBlendFrames + 1);
+        const double down = lowering[std::clamp(f, start, end) - start] * weight;
+        for (const int slot : feet[foot]) at(f, slot).y -= down;
+      }
       for (const int slot : feet[foot]) {
         Vec3 mean;
         for (int f = start; f <= end; ++f) mean += at(f, slot);

@@ -16,7 +16,8 @@ constexpr int kFootLockBlendFrames = 3;
 
 // Pins, in `tracked` (frames x feature joints, world, model cm), the ankle and toe of each foot
 // over every segment where `planted` says it touches and the decoded ankle is near the floor:
-// their ground-plane (x, z) held at the segment's mean, their height kept.
+// their ground-plane (x, z) held at the segment's mean, and the foot lowered where the lower of
+// the two is more than kPlantedClearance above its floor.
 void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted);
 
 // Where the knee goes for the hip at `hip` to put the ankle at `ankle` with bones of lengths

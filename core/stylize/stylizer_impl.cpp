@@ -141,7 +141,9 @@ ContactLabels Stylizer::Impl::planted_feet(const HipVelocity& hip) const {
   const uint8_t* d = down.data_ptr<uint8_t>();
   ContactLabels out(hip.frames());
   for (int f = 0; f < hip.frames(); ++f) out[f] = {d[2 * f], d[2 * f + 1]};
-  return out;
+  // Where H sits on f_delta's threshold for a frame or two (most often where two windows'
+  // predictions are blended), the label flickers; a pinned foot would take that step.
+  return without_brief_runs(out);
 }
 
 Result<StylizedMotion> Stylizer::Impl::finish(const PreparedMotion& input, const GeneratedMotion& motion) const {

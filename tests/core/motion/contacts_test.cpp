@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "core/motion/resample.h"
 #include "test_support.h"
@@ -22,6 +23,35 @@ std::vector<int> touch_downs(const ContactLabels& labels, int foot) {
     if (!labels[f - 1][foot] && labels[f][foot]) out.push_back(static_cast<int>(f));
   }
   return out;
+}
+
+// One foot's labels from a string: '#' touches, '.' in the air; the other foot in the air.
+ContactLabels labels_of(const std::string& left) {
+  ContactLabels out(left.size(), {0, 0});
+  for (size_t f = 0; f < left.size(); ++f) out[f][0] = left[f] == '#';
+  return out;
+}
+
+std::string left_of(const ContactLabels& labels) {
+  std::string out;
+  for (const auto& frame : labels) out += frame[0] ? '#' : '.';
+  return out;
+}
+
+TEST(Contacts, BriefRunsAreFlickerAndLongerOnesSteps) {
+  // A stance broken by a frame, a step of two frames in a swing, and a one-frame gap next to a
+  // one-frame step (the gap closes first, so the step joins the stance).
+  EXPECT_EQ(left_of(without_brief_runs(labels_of("######.#####.....##......####.#.....######"))),
+            "############.............######.....######");
+  // Three frames are a step (a sprinter's stance is ~5), and runs at the ends are kept.
+  EXPECT_EQ(left_of(without_brief_runs(labels_of("..######...###...######.."))), "..######...###...######..");
+  EXPECT_EQ(left_of(without_brief_runs(labels_of("#..######...###"))), "#########...###");
+  // The right foot is cleaned on its own.
+  ContactLabels both = labels_of("....................");
+  for (size_t f = 0; f < both.size(); ++f) both[f][1] = f != 9;
+  const ContactLabels cleaned = without_brief_runs(both);
+  for (size_t f = 0; f < both.size(); ++f) EXPECT_EQ(cleaned[f][1], 1) << f;
+  EXPECT_EQ(left_of(cleaned), "....................");
 }
 
 TEST(Contacts, AlternateWithTheGaitOnWalkingClips) {

@@ -1,0 +1,73 @@
+#include "core/stylize/foot_lock.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "core/motion/features.h"
+
+namespace motionstyle {
+namespace {
+
+int slot_of(const char* joint) {
+  const auto& names = feature_joint_names();
+  return static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
+}
+
+// A left foot that steps with its stance hovering: 3 cm up for the ankle and 4 for the toe
+// through frames 10-29, where the floor (both feet's other frames) is at 0 for the toe and
+// 8 for the ankle. The right foot stands flat on the floor throughout.
+struct Feet {
+  static constexpr int kFrames = 40;
+  const int joints = static_cast<int>(feature_joint_names().size());
+  const int ankle_l = slot_of("Foot_L"), toe_l = slot_of("Toes_L"), ankle_r = slot_of("Foot_R"), toe_r = slot_of("Toes_R");
+  std::vector<Vec3> tracked = std::vector<Vec3>(static_cast<size_t>(kFrames) * joints);
+  ContactLabels planted = ContactLabels(kFrames, {0, 1});
+
+  Feet() {
+    for (int f = 0; f < kFrames; ++f) {
+      const bool stance = f >= 10 && f < 30;
+      planted[f][0] = stance;
+      at(f, ankle_l) = {0.3 * f, stance ? 11.0 : 20.0, 0};
+      at(f, toe_l) = {0.3 * f + 15, stance ? 4.0 : 12.0, 0};
+      at(f, ankle_r) = {20, 8.0, 0};
+      at(f, toe_r) = {35, 0.0, 0};
+    }
+  }
+  Vec3& at(int f, int slot) { return tracked[static_cast<size_t>(f) * joints + slot]; }
+};
+
+TEST(FootLock, AHoveringStanceComesDownToItsFloorAndStaysPut) {
+  Feet feet;
+  lock_planted_feet(&feet.tracked, Feet::kFrames, feet.planted);
+  for (int f = 10; f < 30; ++f) {
+    // The lower of the two (here the ankle, 3 cm up against the toe's 4) at 1 cm, the foot
+    // lowered as a whole so that its pitch is kept; pinned on the ground at the stance's mean.
+    EXPECT_NEAR(feet.at(f, feet.ankle_l).y, 9.0, 1e-9) << f;
+    EXPECT_NEAR(feet.at(f, feet.toe_l).y, 2.0, 1e-9) << f;
+    EXPECT_NEAR(feet.at(f, feet.ankle_l).x, 0.3 * 19.5, 1e-9) << f;
+  }
+  // The swing away from the stance and its easing is untouched, and so is a foot already down.
+  EXPECT_EQ(feet.at(2, feet.ankle_l).y, 20.0);
+  EXPECT_EQ(feet.at(35, feet.toe_l).y, 12.0);
+  for (int f = 0; f < Feet::kFrames; ++f) EXPECT_EQ(feet.at(f, feet.toe_r).y, 0.0) << f;
+  // The easing: a frame before the stance comes down part of the way.
+  EXPECT_LT(feet.at(9, feet.ankle_l).y, 20.0);
+  EXPECT_GT(feet.at(9, feet.ankle_l).y, 20.0 - 2.0);
+}
+
+TEST(FootLock, AStanceHighInTheAirIsLeftAlone) {
+  Feet feet;
+  for (int f = 10; f < 30; ++f) feet.at(f, feet.ankle_l).y = 8.0 + 10.0;  // 10 cm up: not a stance.
+  const std::vector<Vec3> before = feet.tracked;
+  lock_planted_feet(&feet.tracked, Feet::kFrames, feet.planted);
+  for (int f = 0; f < Feet::kFrames; ++f) {
+    EXPECT_EQ(feet.at(f, feet.ankle_l).y, before[static_cast<size_t>(f) * feet.joints + feet.ankle_l].y) << f;
+    EXPECT_EQ(feet.at(f, feet.toe_l).y, before[static_cast<size_t>(f) * feet.joints + feet.toe_l].y) << f;
+  }
+}
+
+}  // namespace
+}  // namespace motionstyle
