@@ -115,10 +115,14 @@ class Table {
         r.path_samples += 1;
       }
     }
+    // Prepared once for the engine's judges: f_delta's contacts and the classifier.
+    auto prepared = stylizer_.prepare({output, {}});
+    const ContactLabels from_hip = prepared.ok() ? stylizer_.hip_contacts(*prepared.value()) : ContactLabels{};
     if (expect.contacts) {
       const int requested_touch_downs = count_touch_downs(*expect.contacts);
       if (requested_touch_downs >= 2) {
         const double ratio = static_cast<double>(count_touch_downs(m.contacts)) / requested_touch_downs;
+        r.hip_touch_down_ratio += static_cast<double>(count_touch_downs(from_hip)) / requested_touch_downs;
         r.touch_down_ratio += ratio;
         r.touch_downs_within += std::abs(ratio - 1.0) <= kTouchDownTolerance;
         r.touch_down_samples += 1;
@@ -135,10 +139,6 @@ class Table {
         r.drift_samples += 1;
       }
     }
-    // Prepared once for both of the engine's judges: f_delta's contacts and the classifier.
-    auto prepared = stylizer_.prepare({output, {}});
-    ContactLabels from_hip;
-    if (!expect.contacts && prepared.ok()) from_hip = stylizer_.hip_contacts(*prepared.value());
     const ContactLabels& truth = expect.contacts ? *expect.contacts : from_hip;
     if (truth.size() == m.contacts.size()) counts_[index] += count_contact_changes(m.contacts, truth);
     r.foot_skating += foot_skating(foot_tracks_above_floor(foot_joints_from_poses(m.poses, m.body)));
@@ -184,6 +184,7 @@ class Table {
       r.path_error_percent /= std::max(1L, r.path_samples);
       r.planted_drift_cm /= std::max(1L, r.drift_samples);
       r.touch_down_ratio /= std::max(1L, r.touch_down_samples);
+      r.hip_touch_down_ratio /= std::max(1L, r.touch_down_samples);
       r.touch_downs_within /= std::max(1L, r.touch_down_samples);
       r.flight_output /= std::max(1L, r.flight_samples);
       r.flight_requested /= std::max(1L, r.flight_samples);
@@ -550,10 +551,12 @@ std::string EvaluationReport::markdown() const {
          " foot planted in the requested contacts moves on the ground during the stance. Spread: how far"
          " the joints range about their mean pose (the posture judge's standard deviations, averaged)."
          " Touch-downs: the output's over the requested contacts' (clips with 2 or more), and the share"
-         " of clips within 15%. Flight: frames with both feet up, output / requested, where the"
+         " of clips within 15%; f_delta(h): the touch-downs that the contact net reads in the output's"
+         " own hip velocity, over the requested (near 1 where the touch-downs are not: the feet"
+         " miscount the steps the hip takes). Flight: frames with both feet up, output / requested, where the"
          " request is a run (10% of frames or more; clips in brackets).\n\n"
-      << "| Motion | Method | clips | XZ (cm) | Path error (%) | Drift (cm) | SA | Ct P | Ct R | Fv | Spread (cm) | Touch-downs | within 15% | Flight (%) |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      << "| Motion | Method | clips | XZ (cm) | Path error (%) | Drift (cm) | SA | Ct P | Ct R | Fv | Spread (cm) | Touch-downs | within 15% | f_delta(h) | Flight (%) |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const EvaluationRow& r : rows) {
     if (r.section != EvaluationRow::Section::kByKind) continue;
     out.precision(2);
@@ -566,8 +569,11 @@ std::string EvaluationReport::markdown() const {
     out << r.style_accuracy << " | " << r.contact_precision << " | " << r.contact_recall << " | ";
     out.precision(2);
     out << r.foot_skating << " | " << r.spread_cm << " | ";
-    if (r.touch_down_samples > 0) out << r.touch_down_ratio << " | " << r.touch_downs_within << " | ";
-    else out << "- | - | ";
+    if (r.touch_down_samples > 0) {
+      out << r.touch_down_ratio << " | " << r.touch_downs_within << " | " << r.hip_touch_down_ratio << " | ";
+    } else {
+      out << "- | - | - | ";
+    }
     out.precision(1);
     if (r.flight_samples > 0) {
       out << 100.0 * r.flight_output << " / " << 100.0 * r.flight_requested << " (" << r.flight_samples << ")";

@@ -62,6 +62,9 @@ struct EvaluationRow {
   // two or more), and how many outputs are within kTouchDownTolerance of that count; the share of
   // frames in flight of output and request, where the request is a run (kRunFlightFraction).
   double touch_down_ratio = 0, touch_downs_within = 0, flight_output = 0, flight_requested = 0;
+  // The touch-downs that f_delta reads in the output's own hip velocity, over the requested:
+  // where it is near 1 and touch_down_ratio is not, the feet miscount steps the hip takes.
+  double hip_touch_down_ratio = 0;
   long samples = 0, path_samples = 0, drift_samples = 0, touch_down_samples = 0, flight_samples = 0;
 };
 

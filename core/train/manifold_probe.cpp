@@ -73,6 +73,7 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
   std::vector<std::vector<Sums>> sums(kVariantCount, std::vector<Sums>(styles));
   std::vector<Sums> real(styles);  // Another real window of the pair: the floor.
   std::vector<Sums> network(styles);  // The TransferNet's output, styled by a clip of the target style.
+  std::vector<Sums> network_on_target(styles);  // ... styled by the target window.
   nn::TransferNet transfer = models.transfer_net();
   if (!transfer.is_empty()) transfer->eval();
   std::uniform_int_distribution<int> any_content(0, static_cast<int>(data.cache().contents.size()) - 1);
@@ -111,22 +112,26 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
       }
       if (!transfer.is_empty()) {
         torch::NoGradGuard no_grad;
+        const torch::Tensor contact = torch::sigmoid(models.contact_net()->forward(content_hip));
+        const auto restyle = [&](const torch::Tensor& style_features, const torch::Tensor& used, Sums& s) {
+          const nn::TransferCodes codes{transfer->encode_style(style_features),
+                                        transfer->encode_contact_timing(contact, content_hip),
+                                        transfer->encode_trajectory(content_hip)};
+          const nn::TransferOutput out = transfer->decode(codes, content_hip.size(1));
+          const torch::Tensor statistics = measure.statistics(manifold->decode(out.hip, out.latent));
+          s.pairs += used.sum().item<double>();
+          s.before += (posture_error_cm(statistics, target_statistics) * used).sum().item<double>();
+          s.after = s.before;
+          s.spread += (spread_cm(statistics) * used).sum().item<double>();
+          s.target_spread += (spread_cm(target_statistics) * used).sum().item<double>();
+        };
         std::vector<WindowRequest> style_requests;
         for (int64_t i = 0; i < index.size(0); ++i) style_requests.push_back({any_content(rng), static_cast<int>(style), false});
         const auto [style_clip, style_found] = data.sample_matching(rng, style_requests, Split::kValidation);
-        const torch::Tensor contact = torch::sigmoid(models.contact_net()->forward(content_hip));
-        const nn::TransferCodes codes{transfer->encode_style(style_clip.features),
-                                      transfer->encode_contact_timing(contact, content_hip),
-                                      transfer->encode_trajectory(content_hip)};
-        const nn::TransferOutput out = transfer->decode(codes, content_hip.size(1));
-        const torch::Tensor statistics = measure.statistics(manifold->decode(out.hip, out.latent));
-        const torch::Tensor used = style_found;
-        Sums& s = network[style];
-        s.pairs += used.sum().item<double>();
-        s.before += (posture_error_cm(statistics, target_statistics) * used).sum().item<double>();
-        s.after = s.before;
-        s.spread += (spread_cm(statistics) * used).sum().item<double>();
-        s.target_spread += (spread_cm(target_statistics) * used).sum().item<double>();
+        restyle(style_clip.features, style_found, network[style]);
+        // Styled by the target window itself: what the network makes of a style clip that
+        // shows this very content, against what it makes of one of another content.
+        restyle(target.features.index_select(0, index), torch::ones({index.size(0)}), network_on_target[style]);
       }
       for (size_t v = 0; v < kVariantCount; ++v) {
         const Variant& variant = kVariants[v];
@@ -171,10 +176,12 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
       << "|---|---|---|---|---|---|\n";
   char line[256];
   sums.push_back(network);
+  sums.push_back(network_on_target);
   sums.push_back(real);
   for (size_t v = 0; v < sums.size(); ++v) {
     const char* name = v < kVariantCount         ? kVariants[v].name
                        : v == kVariantCount     ? "the transfer network, content's timing and path (no fit)"
+                       : v == kVariantCount + 1 ? "the same, styled by the target window itself (no fit)"
                                                 : "another real window (no fit)";
     Sums all;
     for (size_t style = 0; style < styles; ++style) {

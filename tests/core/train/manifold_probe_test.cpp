@@ -84,6 +84,7 @@ TEST(ManifoldProbe, FittingTheLatentBringsThePostureCloserTheFreerTheHipTheClose
   ASSERT_EQ(rows.count("content's h"), 1u) << table;
   ASSERT_EQ(rows.count("content's h, all free"), 1u) << table;
   ASSERT_EQ(rows.count("another real window (no fit)"), 1u) << table;
+  EXPECT_EQ(rows.count("the same, styled by the target window itself (no fit)"), 0u);
   EXPECT_EQ(rows.count("the transfer network, content's timing and path (no fit)"), 0u)
       << "no transfer net in the bundle, so no row for it";
   for (const char* fitted : {"target's h", "content's h", "content's h, bounce free",
