@@ -18,6 +18,13 @@ constexpr double kMaxPlantedAnkleHeight = 6.0;
 constexpr double kPlantedClearance = 1.0;
 // The floors as contact detection takes them (ContactThresholds::floor_percentile).
 constexpr double kFloorPercentile = 0.05;
+// A swinging foot that lingers near the floor, slowly, reads as a touch-down the hip velocity
+// did not take (a shuffle). Away from its stances such a foot is lifted until the lower of the
+// ankle and the toe is this far above its floor (cm), past contact detection's 3 cm.
+constexpr double kSwingClearance = 3.5;
+// Slower than this (cm per frame; 45 cm/s at 30 fps) a low swinging foot is lingering; faster,
+// it is a low swing, which detection does not read as contact and which is left alone.
+constexpr double kLingeringSpeed = 1.5;
 
 // The low percentile of one joint's height over both feet and every frame.
 double floor_of(const std::vector<Vec3>& tracked, int frames, int joints, int left, int right) {
@@ -37,6 +44,48 @@ int slot_of(const char* joint) {
   return static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
 }
 
+struct Floors {
+  double ankle = 0, toe = 0;
+};
+
+// How far the lower of the foot's two joints is above its floor at frame `f`.
+double clearance(const std::vector<Vec3>& tracked, int joints, int f, const int slots[2], const Floors& floors) {
+  return std::min(tracked[static_cast<size_t>(f) * joints + slots[0]].y - floors.ankle,
+                  tracked[static_cast<size_t>(f) * joints + slots[1]].y - floors.toe);
+}
+
+// Lifts the frames of `foot`'s swing that linger low and slow, away from its stances and
+// their blend frames, eased over the blend length and never into a stance.
+void lift_lingering_swing(std::vector<Vec3>* tracked, int frames, int joints, const ContactLabels& planted,
+                          int foot, const int slots[2], const Floors& floors) {
+  const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
+  const auto touches = [&](int f) { return f < static_cast<int>(planted.size()) && planted[f][foot]; };
+  const auto near_stance = [&](int f) {
+    for (int g = std::max(0, f - kFootLockBlendFrames); g <= std::min(frames - 1, f + kFootLockBlendFrames); ++g) {
+      if (touches(g)) return true;
+    }
+    return false;
+  };
+  std::vector<double> lift(static_cast<size_t>(frames), 0.0);
+  for (int f = 0; f < frames && frames > 1; ++f) {
+    if (near_stance(f)) continue;
+    const int a = f > 0 ? f - 1 : 0, b = f > 0 ? f : 1;
+    const double speed = std::max(length(at(b, slots[0]) - at(a, slots[0])), length(at(b, slots[1]) - at(a, slots[1])));
+    if (speed >= kLingeringSpeed) continue;
+    lift[f] = std::max(0.0, kSwingClearance - clearance(*tracked, joints, f, slots, floors));
+  }
+  for (int f = 0; f < frames; ++f) {
+    if (touches(f)) continue;
+    double up = 0;
+    for (int k = -kFootLockBlendFrames; k <= kFootLockBlendFrames; ++k) {
+      if (f + k < 0 || f + k >= frames) continue;
+      const double weight = 1.0 - static_cast<double>(std::abs(k)) / (kFootLockBlendFrames + 1);
+      up = std::max(up, lift[f + k] * weight);
+    }
+    for (int j = 0; j < 2; ++j) at(f, slots[j]).y += up;
+  }
+}
+
 }  // namespace
 
 void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted) {
@@ -45,8 +94,8 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
   const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
   double floor = 1e300;
   for (int f = 0; f < frames; ++f) floor = std::min({floor, at(f, feet[0][0]).y, at(f, feet[1][0]).y});
-  const double ankle_floor = floor_of(*tracked, frames, joints, feet[0][0], feet[1][0]);
-  const double toe_floor = floor_of(*tracked, frames, joints, feet[0][1], feet[1][1]);
+  const Floors floors{floor_of(*tracked, frames, joints, feet[0][0], feet[1][0]),
+                      floor_of(*tracked, frames, joints, feet[0][1], feet[1][1])};
 
   for (int foot = 0; foot < 2; ++foot) {
     for (const ContactSegment& segment : contact_segments(planted, foot, frames)) {
@@ -57,8 +106,7 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
       // How far the foot comes down at each frame of the stance, eased in and out like the pin.
       std::vector<double> lowering(static_cast<size_t>(segment.frames()));
       for (int f = start; f <= end; ++f) {
-        const double above = std::min(at(f, feet[foot][0]).y - ankle_floor, at(f, feet[foot][1]).y - toe_floor);
-        lowering[f - start] = std::max(0.0, above - kPlantedClearance);
+        lowering[f - start] = std::max(0.0, clearance(*tracked, joints, f, feet[foot], floors) - kPlantedClearance);
       }
       for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
         const int outside = f < start ? start - f : f > end ? f - end : 0;
@@ -80,6 +128,7 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
         }
       }
     }
+    lift_lingering_swing(tracked, frames, joints, planted, foot, feet[foot], floors);
   }
 }
 

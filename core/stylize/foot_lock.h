@@ -17,7 +17,8 @@ constexpr int kFootLockBlendFrames = 3;
 // Pins, in `tracked` (frames x feature joints, world, model cm), the ankle and toe of each foot
 // over every segment where `planted` says it touches and the decoded ankle is near the floor:
 // their ground-plane (x, z) held at the segment's mean, and the foot lowered where the lower of
-// the two is more than kPlantedClearance above its floor.
+// the two is more than 1 cm above its floor. Away from its stances, a foot that lingers low and
+// slow is lifted clear of the floor, so that it takes no step the labels do not.
 void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted);
 
 // Where the knee goes for the hip at `hip` to put the ankle at `ankle` with bones of lengths

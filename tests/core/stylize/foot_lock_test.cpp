@@ -69,5 +69,29 @@ TEST(FootLock, AStanceHighInTheAirIsLeftAlone) {
   }
 }
 
+TEST(FootLock, ASwingThatLingersLowAndSlowIsLiftedClearAndAFastLowOneIsNot) {
+  Feet feet;
+  // Frames 33-39 of the left foot's swing: slow and 1 cm above the floors (the ankle at 9, the
+  // toe at 1). The right foot sweeps low but fast (2 cm per frame) in the air from frame 20 on.
+  for (int f = 33; f < Feet::kFrames; ++f) {
+    feet.at(f, feet.ankle_l) = {12.0, 9.0, 0};
+    feet.at(f, feet.toe_l) = {27.0, 1.0, 0};
+  }
+  for (int f = 20; f < Feet::kFrames; ++f) {
+    feet.planted[f][1] = 0;
+    feet.at(f, feet.ankle_r) = {20.0 + 2.0 * (f - 20), 9.0, 0};
+    feet.at(f, feet.toe_r) = {35.0 + 2.0 * (f - 20), 1.0, 0};
+  }
+  lock_planted_feet(&feet.tracked, Feet::kFrames, feet.planted);
+  // From frame 34 (the stance's blend frames end at 32) the left foot is 3.5 cm clear.
+  for (int f = 34; f < Feet::kFrames; ++f) {
+    EXPECT_NEAR(feet.at(f, feet.toe_l).y, 3.5, 1e-9) << f;
+    EXPECT_NEAR(feet.at(f, feet.ankle_l).y, 11.5, 1e-9) << f;
+  }
+  // Eased in: frame 31, in the stance's blend, rises less than the full 2.5 cm.
+  EXPECT_LT(feet.at(31, feet.toe_l).y, 12.0 + 2.5);
+  for (int f = 24; f < Feet::kFrames; ++f) EXPECT_EQ(feet.at(f, feet.toe_r).y, 1.0) << f;
+}
+
 }  // namespace
 }  // namespace motionstyle
