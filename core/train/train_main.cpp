@@ -1,6 +1,7 @@
 // motionstyle-train: builds the training set's feature cache (and, with the models, trains).
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -224,18 +225,10 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
   return 0;
 }
 
-int run_report(const std::vector<std::string>& args) {
-  std::string models_dir = "models/default", cache_path;
-  ReportOptions options;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--models" && i + 1 < args.size()) models_dir = args[++i];
-    else if (args[i] == "--cache" && i + 1 < args.size()) cache_path = args[++i];
-    else if (args[i] == "--samples" && i + 1 < args.size()) options.prior_samples = std::stoi(args[++i]);
-    else {
-      std::cerr << "motionstyle-train report: unexpected argument '" << args[i] << "'\n" << kUsage;
-      return 2;
-    }
-  }
+// Loads the models and the cache they were trained on (one thread), and runs `use` on them; the
+// exit status: 1, with the reason printed, when either does not load or they do not match.
+int with_models_and_data(const std::string& models_dir, const std::string& cache_path,
+                         const std::function<void(const nn::ModelBundle&, const TrainingSet&)>& use) {
   nn::configure_allocator();
   nn::configure_threads(1);
   auto models = nn::ModelBundle::Load(models_dir);
@@ -253,8 +246,25 @@ int run_report(const std::vector<std::string>& args) {
     return 1;
   }
   const TrainingSet data(std::move(cache).value(), models.value()->window());
-  std::printf("%s\n", measure_models(*models.value(), data, options).c_str());
+  use(*models.value(), data);
   return 0;
+}
+
+int run_report(const std::vector<std::string>& args) {
+  std::string models_dir = "models/default", cache_path;
+  ReportOptions options;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--models" && i + 1 < args.size()) models_dir = args[++i];
+    else if (args[i] == "--cache" && i + 1 < args.size()) cache_path = args[++i];
+    else if (args[i] == "--samples" && i + 1 < args.size()) options.prior_samples = std::stoi(args[++i]);
+    else {
+      std::cerr << "motionstyle-train report: unexpected argument '" << args[i] << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  return with_models_and_data(models_dir, cache_path, [&](const nn::ModelBundle& models, const TrainingSet& data) {
+    std::printf("%s\n", measure_models(models, data, options).c_str());
+  });
 }
 
 int run_probe(const std::vector<std::string>& args) {
@@ -270,25 +280,9 @@ int run_probe(const std::vector<std::string>& args) {
       return 2;
     }
   }
-  nn::configure_allocator();
-  nn::configure_threads(1);
-  auto models = nn::ModelBundle::Load(models_dir);
-  if (!models.ok()) {
-    std::cerr << "motionstyle-train: " << models.message() << "\n";
-    return 1;
-  }
-  auto cache = load_feature_cache(cache_path);
-  if (!cache.ok()) {
-    std::cerr << "motionstyle-train: " << cache.message() << "\n";
-    return 1;
-  }
-  if (cache.value().data_hash != models.value()->data_hash()) {
-    std::cerr << "motionstyle-train: the models were trained on other data than " << cache_path << "\n";
-    return 1;
-  }
-  const TrainingSet data(std::move(cache).value(), models.value()->window());
-  std::printf("%s", probe_manifold_posture(*models.value(), data, options).c_str());
-  return 0;
+  return with_models_and_data(models_dir, cache_path, [&](const nn::ModelBundle& models, const TrainingSet& data) {
+    std::printf("%s", probe_manifold_posture(models, data, options).c_str());
+  });
 }
 
 }  // namespace

@@ -8,15 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "core/nn/checkpoint.h"
-#include "core/nn/contact_net.h"
-#include "core/nn/manifold.h"
-#include "core/nn/model_options.h"
-#include "core/nn/style_classifier.h"
 #include "core/train/dataset.h"
 #include "core/train/feature_cache.h"
-#include "core/train/trainer.h"
 #include "test_support.h"
+#include "tiny_frozen_models.h"
 
 namespace motionstyle {
 namespace {
@@ -59,21 +54,9 @@ TEST(ManifoldProbe, FittingTheLatentBringsThePostureCloserTheFreerTheHipTheClose
   }
   const TrainingSet data(std::move(cache), 60);
   torch::manual_seed(1);
-  nn::ContactNet contact;
-  nn::ManifoldOptions mo;
-  mo.model_dim = 32;
-  mo.feedforward = 64;
-  mo.encoder_layers = 1;
-  mo.decoder_layers = 1;
-  nn::Manifold manifold(mo);
-  nn::StyleClassifierOptions so;
-  so.styles = static_cast<int64_t>(data.cache().styles.size());
-  nn::StyleClassifier classifier(so);
   const std::string models = (root / "models").string();
   fs::create_directories(models);
-  ASSERT_TRUE(nn::save_checkpoint(models + "/contact_net.ckpt", checkpoint_info_for(data, "contact_net", nn::to_json(contact->options())), *contact).ok());
-  ASSERT_TRUE(nn::save_checkpoint(models + "/manifold.ckpt", checkpoint_info_for(data, "manifold", nn::to_json(mo)), *manifold).ok());
-  ASSERT_TRUE(nn::save_checkpoint(models + "/style_classifier.ckpt", checkpoint_info_for(data, "style_classifier", nn::to_json(so)), *classifier).ok());
+  testing::save_tiny_frozen_models(data, models);
   auto bundle = nn::ModelBundle::Load(models);
   ASSERT_TRUE(bundle.ok()) << bundle.message();
 

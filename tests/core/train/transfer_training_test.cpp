@@ -11,6 +11,7 @@
 #include "core/nn/hip_path.h"
 #include "core/train/transfer_trainer.h"
 #include "test_support.h"
+#include "tiny_frozen_models.h"
 
 namespace motionstyle {
 namespace {
@@ -73,24 +74,9 @@ TinyTransferSetup tiny_transfer_setup(const std::string& name) {
   cache.clips[5].split = Split::kValidation;
   t.data = std::make_unique<TrainingSet>(std::move(cache), 60);
   const TrainingSet& data = *t.data;
-  nn::ContactNet contact;
-  nn::ManifoldOptions mo;
-  mo.model_dim = 32;
-  mo.feedforward = 64;
-  mo.encoder_layers = 1;
-  mo.decoder_layers = 1;
-  nn::Manifold manifold(mo);
-  nn::StyleClassifierOptions so;
-  so.styles = static_cast<int64_t>(data.cache().styles.size());
-  nn::StyleClassifier classifier(so);
   t.models = (t.root / "models").string();
   fs::create_directories(t.models);
-  const auto saved = [](const Status& s) {
-    if (!s.ok()) throw std::runtime_error(s.message());
-  };
-  saved(nn::save_checkpoint(t.models + "/contact_net.ckpt", checkpoint_info_for(data, "contact_net", nn::to_json(contact->options())), *contact));
-  saved(nn::save_checkpoint(t.models + "/manifold.ckpt", checkpoint_info_for(data, "manifold", nn::to_json(mo)), *manifold));
-  saved(nn::save_checkpoint(t.models + "/style_classifier.ckpt", checkpoint_info_for(data, "style_classifier", nn::to_json(so)), *classifier));
+  testing::save_tiny_frozen_models(data, t.models);
   auto frozen = nn::ModelBundle::Load(t.models);
   if (!frozen.ok()) throw std::runtime_error(frozen.message());
   t.frozen = frozen.value();
