@@ -76,11 +76,6 @@ bool walks_backward(const PreparedMotion& motion) {
   return mean.z < -kBackwardSpeed && -mean.z > std::fabs(mean.x);
 }
 
-void reverse_in_time(StylizedMotion* motion) {
-  motion->clip = time_reversed(motion->clip);
-  std::reverse(motion->contacts.begin(), motion->contacts.end());
-}
-
 Status check_hip_source(const PreparedMotion& motion, const PreparedMotion& hip_from) {
   if (hip_from.frames() < motion.frames()) {
     return Status::Error(ErrorCode::kUnusableMotion, "hip_from",
@@ -331,8 +326,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
   const std::vector<GeneratedMotion> generated = run_transfer_jobs(*impl_, jobs);
   for (size_t k = 0; k < runnable.size(); ++k) {
     const Prepared& p = prepared[runnable[k]];
-    results[runnable[k]] = impl_->finish(*p.content, generated[k]);
-    if (p.reversed && results[runnable[k]].ok()) reverse_in_time(&results[runnable[k]].value());
+    results[runnable[k]] = impl_->finish(*p.content, generated[k], p.reversed);
   }
   return results;
 }

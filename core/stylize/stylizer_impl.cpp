@@ -42,6 +42,16 @@ std::vector<torch::Tensor> split_by_motion(const torch::Tensor& all, const std::
   return out;
 }
 
+// Contact detection reads a foot's speed from the frame before, so played backwards a stance
+// begins and ends a frame later than played forwards: the same labels, one frame earlier in
+// the forward clip, are the stances the reversed answer is read to have.
+ContactLabels as_read_backwards(ContactLabels labels) {
+  if (labels.size() < 2) return labels;
+  labels.erase(labels.begin());
+  labels.push_back(labels.back());
+  return labels;
+}
+
 }  // namespace
 
 std::pair<torch::Tensor, torch::Tensor> Stylizer::Impl::all_windows(
@@ -146,14 +156,17 @@ ContactLabels Stylizer::Impl::planted_feet(const HipVelocity& hip) const {
   return without_brief_runs(out);
 }
 
-Result<StylizedMotion> Stylizer::Impl::finish(const PreparedMotion& input, const GeneratedMotion& motion) const {
+Result<StylizedMotion> Stylizer::Impl::finish(const PreparedMotion& input, const GeneratedMotion& motion,
+                                              bool play_backwards) const {
   StylizedMotion out;
   if (options.lock_feet) {
-    const ContactLabels planted = planted_feet(motion.hip);
+    ContactLabels planted = planted_feet(motion.hip);
+    if (play_backwards) planted = as_read_backwards(std::move(planted));
     out.clip = reconstruct_clip(input.analysis, motion, input.names, input.position_scale, &planted);
   } else {
     out.clip = reconstruct_clip(input.analysis, motion, input.names, input.position_scale);
   }
+  if (play_backwards) out.clip = time_reversed(out.clip);
   // A clip within the input limits always decodes to finite values; should one ever not, the
   // caller gets an error rather than a file full of NaN.
   for (double v : out.clip.values) {

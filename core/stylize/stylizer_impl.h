@@ -64,8 +64,11 @@ struct Stylizer::Impl {
   GeneratedMotion blend(const WindowPlan& plan, const torch::Tensor& features, const torch::Tensor& hip) const;
   // Where f_delta of a hip velocity (cm per frame) says each foot touches, per frame.
   ContactLabels planted_feet(const HipVelocity& hip) const;
-  // A generated motion on the input's skeleton, with its detected contacts.
-  Result<StylizedMotion> finish(const PreparedMotion& input, const GeneratedMotion& motion) const;
+  // A generated motion on the input's skeleton, with its detected contacts. With
+  // `play_backwards` the input is a clip reversed in time (the engine restyles backward walks
+  // played forwards) and the answer is that motion played backwards again.
+  Result<StylizedMotion> finish(const PreparedMotion& input, const GeneratedMotion& motion,
+                                bool play_backwards = false) const;
 };
 
 }  // namespace motionstyle

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/evaluation/proportions.h"
+#include "core/metrics/foot_skating.h"
 #include "core/motion/resample.h"
 #include "stylizer_test_support.h"
 
@@ -157,6 +158,11 @@ TEST(Transfer, ABackwardWalkWalksBackwardOnItsOwnPathAndSteps) {
   EXPECT_GE(counts.precision(), 0.8);
   EXPECT_GE(counts.recall(), 0.8);
   EXPECT_GT(mean_pose_distance(result.value().clip, backward), 0.5);  // Restyled, not copied.
+  // Restyled played forwards and pinned there, its feet still stand where the backward walk
+  // is read to stand (a frame off, and each stance's first or last frame slid); the contacts
+  // it reports are those of the clip it returns.
+  EXPECT_LT(planted_foot_drift(out.poses, out.body, in.contacts), 1.0);
+  EXPECT_EQ(result.value().contacts, out.contacts);
 }
 
 TEST(Transfer, AMotionOnTheSpotStaysOnTheSpot) {
