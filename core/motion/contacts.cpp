@@ -5,16 +5,6 @@
 namespace motionstyle {
 namespace {
 
-// The low percentile of the heights of two joints (the two ankles, or the two toes).
-double floor_height(const std::vector<double>& a, const std::vector<double>& b, double p) {
-  std::vector<double> heights(a);
-  heights.insert(heights.end(), b.begin(), b.end());
-  if (heights.empty()) return 0;
-  const size_t k = static_cast<size_t>(p * (heights.size() - 1));
-  std::nth_element(heights.begin(), heights.begin() + k, heights.end());
-  return heights[k];
-}
-
 // The interior runs of exactly `length` frames flipped, leftmost first, until none is left.
 void flip_runs_of(ContactLabels* labels, int foot, int length) {
   const int frames = static_cast<int>(labels->size());
@@ -34,6 +24,15 @@ void flip_runs_of(ContactLabels* labels, int foot, int length) {
 }
 
 }  // namespace
+
+double floor_height(const std::vector<double>& left, const std::vector<double>& right, double percentile) {
+  std::vector<double> heights(left);
+  heights.insert(heights.end(), right.begin(), right.end());
+  if (heights.empty()) return 0;
+  const size_t k = static_cast<size_t>(percentile * (heights.size() - 1));
+  std::nth_element(heights.begin(), heights.begin() + k, heights.end());
+  return heights[k];
+}
 
 ContactLabels without_brief_runs(const ContactLabels& labels, int brief) {
   ContactLabels out = labels;

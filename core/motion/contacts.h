@@ -56,6 +56,10 @@ FootJoints foot_joints_from_poses(const GlobalPoses& poses, const BodyJoints& bo
 ContactLabels detect_contacts(const FootJoints& feet, double frame_time,
                               const ContactThresholds& thresholds = {});
 
+// A joint's floor as detection takes it: the `percentile` low point of the heights of that
+// joint on both feet (`left` and `right`, frame by frame) taken together.
+double floor_height(const std::vector<double>& left, const std::vector<double>& right, double percentile);
+
 // A foot touches when its ankle or its toe is both low and slow. Each joint's floor is the
 // clip's low percentile of that joint's height over both feet, so rigs with different ankle
 // heights and clips on raised floors need no tuning.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/motion/contacts.h"
 #include "core/motion/features.h"
 
 namespace motionstyle {
@@ -16,8 +17,6 @@ constexpr double kMaxPlantedAnkleHeight = 6.0;
 // floor (cm): a decoded foot that hovers a few cm up through its stance reads, to any contact
 // detector, as steps broken by frames in the air.
 constexpr double kPlantedClearance = 1.0;
-// The floors as contact detection takes them (ContactThresholds::floor_percentile).
-constexpr double kFloorPercentile = 0.05;
 // A swinging foot that lingers near the floor, slowly, reads as a touch-down the hip velocity
 // did not take (a shuffle). Away from its stances such a foot is lifted until the lower of the
 // ankle and the toe is this far above its floor (cm), past contact detection's 3 cm.
@@ -26,17 +25,14 @@ constexpr double kSwingClearance = 3.5;
 // it is a low swing, which detection does not read as contact and which is left alone.
 constexpr double kLingeringSpeed = 1.5;
 
-// The low percentile of one joint's height over both feet and every frame.
+// One joint's floor over both feet and every frame, as contact detection takes it.
 double floor_of(const std::vector<Vec3>& tracked, int frames, int joints, int left, int right) {
-  std::vector<double> heights;
+  std::vector<double> left_heights, right_heights;
   for (int f = 0; f < frames; ++f) {
-    heights.push_back(tracked[static_cast<size_t>(f) * joints + left].y);
-    heights.push_back(tracked[static_cast<size_t>(f) * joints + right].y);
+    left_heights.push_back(tracked[static_cast<size_t>(f) * joints + left].y);
+    right_heights.push_back(tracked[static_cast<size_t>(f) * joints + right].y);
   }
-  if (heights.empty()) return 0;
-  const size_t k = static_cast<size_t>(kFloorPercentile * (heights.size() - 1));
-  std::nth_element(heights.begin(), heights.begin() + k, heights.end());
-  return heights[k];
+  return floor_height(left_heights, right_heights, ContactThresholds{}.floor_percentile);
 }
 
 int slot_of(const char* joint) {
