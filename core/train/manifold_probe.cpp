@@ -6,13 +6,13 @@
 #include <sstream>
 #include <vector>
 
+#include "core/nn/hip_path.h"
 #include "core/train/posture_loss.h"
 
 namespace motionstyle {
 namespace {
 
-// h's channels are x, y (up), z and the yaw rate.
-constexpr int64_t kVerticalChannel = 1;
+using nn::kVerticalChannel;
 // About one step at 30 fps: slower changes of the ground velocity make the path, faster ones
 // are how a stride is paced.
 constexpr int64_t kStrideFrames = 15;
@@ -56,8 +56,12 @@ torch::Tensor posture_error_cm(const torch::Tensor& statistics, const torch::Ten
 // Per pair [B]: the spread statistics averaged over joints and axes, in cm.
 torch::Tensor spread_cm(const torch::Tensor& statistics) { return statistics.select(1, 1).mean({1, 2}); }
 
+// Per pair [B]: the root mean square of a latent [B, K, L]. Against the encoder's latents of
+// real windows it says whether a fitted latent is one of the manifold's own or lies off it.
+torch::Tensor latent_rms(const torch::Tensor& latent) { return latent.pow(2).mean({1, 2}).sqrt(); }
+
 struct Sums {
-  double pairs = 0, before = 0, after = 0, spread = 0, target_spread = 0;
+  double pairs = 0, before = 0, after = 0, spread = 0, target_spread = 0, latent = 0;
 };
 
 }  // namespace
@@ -74,6 +78,10 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
   std::vector<Sums> real(styles);  // Another real window of the pair: the floor.
   std::vector<Sums> network(styles);  // The TransferNet's output, styled by a clip of the target style.
   std::vector<Sums> network_on_target(styles);  // ... styled by the target window.
+  // The manifold encoder's latent of the target window, decoded on the content's h: whether
+  // that latent would make a training target for the network's (it carries less of the
+  // posture than the network already reaches: the encoder leaves to h what h explains).
+  std::vector<Sums> target_latent(styles);
   nn::TransferNet transfer = models.transfer_net();
   if (!transfer.is_empty()) transfer->eval();
   std::uniform_int_distribution<int> any_content(0, static_cast<int>(data.cache().contents.size()) - 1);
@@ -103,7 +111,11 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
         const auto [other, other_found] = data.sample_matching(rng, requests, Split::kValidation);
         const torch::Tensor error = posture_error_cm(measure.statistics(other.features.index_select(0, index)), target_statistics);
         const torch::Tensor statistics = measure.statistics(other.features.index_select(0, index));
+        torch::NoGradGuard no_grad;
+        const torch::Tensor latent =
+            manifold->encode(other.features.index_select(0, index), other.hip.index_select(0, index)).mean;
         Sums& s = real[style];
+        s.latent += latent_rms(latent).sum().item<double>();
         s.pairs += pairs;
         s.before += error.sum().item<double>();
         s.after = s.before;
@@ -124,6 +136,7 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
           s.after = s.before;
           s.spread += (spread_cm(statistics) * used).sum().item<double>();
           s.target_spread += (spread_cm(target_statistics) * used).sum().item<double>();
+          s.latent += (latent_rms(out.latent) * used).sum().item<double>();
         };
         std::vector<WindowRequest> style_requests;
         for (int64_t i = 0; i < index.size(0); ++i) style_requests.push_back({any_content(rng), static_cast<int>(style), false});
@@ -132,6 +145,18 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
         // Styled by the target window itself: what the network makes of a style clip that
         // shows this very content, against what it makes of one of another content.
         restyle(target.features.index_select(0, index), torch::ones({index.size(0)}), network_on_target[style]);
+      }
+      {
+        torch::NoGradGuard no_grad;
+        const torch::Tensor latent = manifold->encode(target.features.index_select(0, index), target_hip).mean;
+        const torch::Tensor statistics = measure.statistics(manifold->decode(content_hip, latent));
+        Sums& s = target_latent[style];
+        s.pairs += pairs;
+        s.latent += latent_rms(latent).sum().item<double>();
+        s.before += posture_error_cm(statistics, target_statistics).sum().item<double>();
+        s.after = s.before;
+        s.spread += spread_cm(statistics).sum().item<double>();
+        s.target_spread += spread_cm(target_statistics).sum().item<double>();
       }
       for (size_t v = 0; v < kVariantCount; ++v) {
         const Variant& variant = kVariants[v];
@@ -160,6 +185,7 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
             s.after += error.sum().item<double>();
             s.spread += spread_cm(statistics).sum().item<double>();
             s.target_spread += spread_cm(target_statistics).sum().item<double>();
+            s.latent += latent_rms(latent.detach()).sum().item<double>();
             break;
           }
           adam.zero_grad();
@@ -172,35 +198,38 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
   }
   std::fprintf(stderr, "\n");
   std::ostringstream out;
-  out << "| hip velocity | target style | pairs | posture error before (cm) | after | spread after / target (cm) |\n"
-      << "|---|---|---|---|---|---|\n";
+  out << "| hip velocity | target style | pairs | posture error before (cm) | after | spread after / target (cm) | latent RMS |\n"
+      << "|---|---|---|---|---|---|---|\n";
   char line[256];
+  sums.push_back(target_latent);
   sums.push_back(network);
   sums.push_back(network_on_target);
   sums.push_back(real);
+  const char* const unfitted[] = {"content's h, the target's encoded latent (no fit)",
+                                  "the transfer network, content's timing and path (no fit)",
+                                  "the same, styled by the target window itself (no fit)",
+                                  "another real window (no fit)"};
   for (size_t v = 0; v < sums.size(); ++v) {
-    const char* name = v < kVariantCount         ? kVariants[v].name
-                       : v == kVariantCount     ? "the transfer network, content's timing and path (no fit)"
-                       : v == kVariantCount + 1 ? "the same, styled by the target window itself (no fit)"
-                                                : "another real window (no fit)";
+    const char* name = v < kVariantCount ? kVariants[v].name : unfitted[v - kVariantCount];
     Sums all;
     for (size_t style = 0; style < styles; ++style) {
       const Sums& s = sums[v][style];
       if (s.pairs == 0) continue;
-      std::snprintf(line, sizeof(line), "| %s | %s | %.0f | %.2f | %.2f | %.2f / %.2f |\n", name,
+      std::snprintf(line, sizeof(line), "| %s | %s | %.0f | %.2f | %.2f | %.2f / %.2f | %.2f |\n", name,
                     models.styles()[style].c_str(), s.pairs, s.before / s.pairs, s.after / s.pairs,
-                    s.spread / s.pairs, s.target_spread / s.pairs);
+                    s.spread / s.pairs, s.target_spread / s.pairs, s.latent / s.pairs);
       out << line;
       all.pairs += s.pairs;
       all.before += s.before;
       all.after += s.after;
       all.spread += s.spread;
       all.target_spread += s.target_spread;
+      all.latent += s.latent;
     }
     if (all.pairs == 0) continue;
-    std::snprintf(line, sizeof(line), "| %s | all | %.0f | %.2f | %.2f | %.2f / %.2f |\n", name,
+    std::snprintf(line, sizeof(line), "| %s | all | %.0f | %.2f | %.2f | %.2f / %.2f | %.2f |\n", name,
                   all.pairs, all.before / all.pairs, all.after / all.pairs, all.spread / all.pairs,
-                  all.target_spread / all.pairs);
+                  all.target_spread / all.pairs, all.latent / all.pairs);
     out << line;
   }
   return out.str();

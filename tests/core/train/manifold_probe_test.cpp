@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Reads "| variant | style | pairs | before | after | spread |" rows into (variant -> before,
+// Reads "| variant | style | pairs | before | after | spread | latent |" rows into (variant -> before,
 // after) for the "all" style.
 std::map<std::string, std::pair<double, double>> overall_rows(const std::string& table) {
   std::map<std::string, std::pair<double, double>> rows;
@@ -67,6 +67,7 @@ TEST(ManifoldProbe, FittingTheLatentBringsThePostureCloserTheFreerTheHipTheClose
   ASSERT_EQ(rows.count("content's h"), 1u) << table;
   ASSERT_EQ(rows.count("content's h, all free"), 1u) << table;
   ASSERT_EQ(rows.count("another real window (no fit)"), 1u) << table;
+  ASSERT_EQ(rows.count("content's h, the target's encoded latent (no fit)"), 1u) << table;
   EXPECT_EQ(rows.count("the same, styled by the target window itself (no fit)"), 0u);
   EXPECT_EQ(rows.count("the transfer network, content's timing and path (no fit)"), 0u)
       << "no transfer net in the bundle, so no row for it";
