@@ -29,8 +29,9 @@ const char* kUsage =
     "                         [--bounce-from-style] [--foot-weight F]\n"
     "                         [--timing-bounce-weight F] [--timing-bounce-moving-only]\n"
     "                         [--stride-speed-weight F]\n"
-    "                         [--timing-weight F] [--init FILE] [--checkpoint-every N]\n"
-    "                         [--log-every N] [--autocast-bf16] [--style-to-output]\n"
+    "                         [--timing-weight F] [--timing-cross-entropy] [--init FILE]\n"
+    "                         [--checkpoint-every N] [--log-every N] [--autocast-bf16]\n"
+    "                         [--style-to-output]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content. Writes the binary feature cache.\n"
     "  MODEL: contact_net | style_classifier | manifold | transfer_net (last: it needs the\n"
@@ -54,8 +55,10 @@ const char* kUsage =
     "    the content and the style clip both move; --stride-speed-weight: on those steps, the\n"
     "    ground speed over its window mean held to the style clip's (default 0);\n"
     "    --foot-weight: its planted-foot loss, feet still where\n"
-    "    f_delta(H) says they touch (default 0); --timing-weight: L_ctt's weight, f_delta(H)\n"
-    "    against the timing source's contacts (default 0.5, the paper's). --init: a model\n"
+    "    f_delta(H) says they touch (default 0); --timing-weight: L_ctt's\n"
+    "    weight, f_delta(H) against the timing source's contacts (default 0.5, the paper's);\n"
+    "    --timing-cross-entropy: L_ctt as cross-entropy of f_delta(H)'s logits against those\n"
+    "    contacts thresholded, not the squared difference of probabilities. --init: a model\n"
     "    file to start from (fine-tuning) when there is no checkpoint to resume; steps count\n"
     "    from 0. --checkpoint-every: steps between checkpoints with optimiser state (default\n"
     "    500). --autocast-bf16: run the\n"
@@ -158,6 +161,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--stride-speed-weight" && has_value) transfer_weights.stride_speed = std::stod(args[++i]);
     else if (a == "--foot-weight" && has_value) transfer_weights.foot = std::stod(args[++i]);
     else if (a == "--timing-weight" && has_value) transfer_weights.timing = std::stod(args[++i]);
+    else if (a == "--timing-cross-entropy") transfer_weights.timing_cross_entropy = true;
     else if (a == "--init" && has_value) options.init_weights = args[++i];
     else if (a == "--checkpoint-every" && has_value) options.checkpoint_every = std::stoi(args[++i]);
     else if (a == "--log-every" && has_value) options.log_every = std::stoi(args[++i]);

@@ -15,8 +15,7 @@
 namespace motionstyle {
 namespace {
 
-// h's channels are x, y (up), z and the yaw rate: the hip's bounce is y.
-constexpr int64_t kVerticalChannel = 1;
+using nn::kVerticalChannel;
 
 // A motion as the transfer network sees it: normalised features and hip velocity.
 struct Motion {
@@ -48,6 +47,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["stride_speed_weight"] = weights_.stride_speed;
     j["foot_weight"] = weights_.foot;
     j["timing_weight"] = weights_.timing;
+    j["timing_cross_entropy"] = weights_.timing_cross_entropy;
     return j.dump();
   }
 
@@ -81,7 +81,10 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       tj = tj + (weights_.bounce_from_style ? hip_error.index_select(2, ground_channels_) : hip_error).mean();
     }
     // Contact timing through the frozen f_delta.
-    const torch::Tensor ctt = (contact_probability(out.hip) - contact_probability(timing_source.hip)).pow(2).mean();
+    const torch::Tensor ctt = weights_.timing_cross_entropy
+        ? torch::binary_cross_entropy_with_logits(frozen_->contact_net()->forward(out.hip),
+                                                  (contact_probability(timing_source.hip) > 0.5).to(torch::kFloat))
+        : (contact_probability(out.hip) - contact_probability(timing_source.hip)).pow(2).mean();
     torch::Tensor total = rec + 0.5 * cyc + 0.5 * tj + weights_.timing * ctt;
     Losses losses{{"rec", rec.item<double>()}, {"cyc", cyc.item<double>()}, {"tj", tj.item<double>()},
                   {"ctt", ctt.item<double>()}};

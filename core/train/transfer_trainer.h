@@ -14,6 +14,11 @@ namespace motionstyle {
 struct TransferLossWeights {
   // L_ctt's weight: f_delta(H) against f_delta of the timing source's h (the paper's 0.5).
   double timing = 0.5;
+  // L_ctt as binary cross-entropy of f_delta(H)'s logits against the timing source's contacts
+  // (f_delta's own verdict on its h, thresholded at 0.5) instead of the squared difference of
+  // the probabilities: the squared difference lets H sit near the threshold, where the output's
+  // contacts flicker into extra touch-downs.
+  bool timing_cross_entropy = false;
   // > 0 adds the paper's L_style (Eq. 4) with this weight; the paper's tables leave it out.
   double style = 0.0;
   // > 0 adds the supervised posture loss: the output of (content c in style s1, style clip of

@@ -140,6 +140,17 @@ TEST(Training, TransferNetAddsEachOptionalTermAtItsWeight) {
   const auto [spread_steps, spread_parameters] = two_steps(spread);
   EXPECT_DOUBLE_EQ(spread_parameters["posture_spread"].get<double>(), 3.0);
   EXPECT_GT(std::fabs(named(spread_steps[0].second, "posture") - named(plain[0].second, "posture")), 1e-6);
+
+  // L_ctt as cross-entropy of f_delta(H)'s logits against the thresholded contacts: larger
+  // than the squared difference of probabilities (which is at most 1 per frame and small
+  // where both agree), and it replaces that term at the same weight.
+  TransferLossWeights cross_entropy;
+  cross_entropy.timing_cross_entropy = true;
+  const auto [entropy_steps, entropy_parameters] = two_steps(cross_entropy);
+  EXPECT_TRUE(entropy_parameters["timing_cross_entropy"].get<bool>());
+  EXPECT_GT(named(entropy_steps[0].second, "ctt"), named(plain[0].second, "ctt") + 1e-3);
+  EXPECT_NEAR(entropy_steps[0].first - plain[0].first,
+              0.5 * (named(entropy_steps[0].second, "ctt") - named(plain[0].second, "ctt")), 1e-4);
 }
 
 TEST(Training, TransferNetLossFallsAgainstFrozenModels) {
