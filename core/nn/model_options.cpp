@@ -51,7 +51,8 @@ std::string to_json(const TransferNetOptions& o) {
                         {"layers", o.layers},               {"feedforward", o.feedforward},
                         {"latent_tokens", o.latent_tokens}, {"latent_dim", o.latent_dim},
                         {"max_frames", o.max_frames},       {"dropout", o.dropout},
-                        {"style_to_output", o.style_to_output}}
+                        {"style_to_output", o.style_to_output},
+                        {"trajectory_smoothing", o.trajectory_smoothing}}
       .dump();
 }
 
@@ -70,6 +71,7 @@ Result<TransferNetOptions> transfer_net_options_from_json(const std::string& tex
     j.at("max_frames").get_to(o.max_frames);
     j.at("dropout").get_to(o.dropout);
     o.style_to_output = j.value("style_to_output", false);  // Absent in files made before it.
+    o.trajectory_smoothing = j.value("trajectory_smoothing", int64_t{0});  // Likewise.
   });
 }
 

@@ -54,7 +54,12 @@ torch::Tensor TransferNetImpl::encode_contact_timing(const torch::Tensor& contac
 }
 
 torch::Tensor TransferNetImpl::encode_trajectory(const torch::Tensor& hip) {
-  return trajectory_convs_->forward(hip.transpose(1, 2));
+  torch::Tensor x = hip.transpose(1, 2);  // [B, 4, T]
+  const int64_t k = options_.trajectory_smoothing | 1;  // Odd, so the length is kept.
+  if (options_.trajectory_smoothing > 1) {
+    x = torch::avg_pool1d(x, {k}, {1}, {k / 2}, /*ceil_mode=*/false, /*count_include_pad=*/false);
+  }
+  return trajectory_convs_->forward(x);
 }
 
 TransferOutput TransferNetImpl::decode(const TransferCodes& codes, int64_t frames) {

@@ -30,6 +30,12 @@ struct TransferNetOptions {
   // fitted to the real clip on the content's own h comes within 0.35 cm of its posture, the
   // network within 1.25; `motionstyle-train probe`).
   bool style_to_output = false;
+  // > 1: the trajectory encoder reads h averaged over this many frames (odd; 31 is about a
+  // walker's stride), so z_tj carries the path and leaves the stride's rise and fall, and so the
+  // steps, to z_ct. Read whole, the content's h brought its own steps into H even when the
+  // timing was another clip's (f_delta(H) counted 1.19x the requested touch-downs). 0: h as it
+  // is, as in the paper.
+  int64_t trajectory_smoothing = 0;
 };
 
 // What the three encoders extract; each factor interpolates between two clips' codes.

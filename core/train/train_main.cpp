@@ -31,7 +31,7 @@ const char* kUsage =
     "                         [--stride-speed-weight F]\n"
     "                         [--timing-weight F] [--timing-cross-entropy] [--init FILE]\n"
     "                         [--checkpoint-every N] [--log-every N] [--autocast-bf16]\n"
-    "                         [--style-to-output]\n"
+    "                         [--style-to-output] [--trajectory-smoothing N]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content. Writes the binary feature cache.\n"
     "  MODEL: contact_net | style_classifier | manifold | transfer_net (last: it needs the\n"
@@ -65,7 +65,8 @@ const char* kUsage =
     "    forward passes under CPU autocast to bfloat16 (measure first; fp32 is the default).\n"
     "    --style-to-output: the transfer net's style also scales and shifts its transformer's\n"
     "    output and offsets its latent (new layers, zero at first: --init from a model without\n"
-    "    them starts where that model was).\n"
+    "    them starts where that model was). --trajectory-smoothing N: its trajectory encoder\n"
+    "    reads h averaged over N frames (odd), the path without the stride's steps (default 0).\n"
     "  report --models DIR --cache FILE [--samples N]: the model card's figures on the\n"
     "    validation split, as JSON.\n"
     "  probe --models DIR --cache FILE [--batches N] [--steps N]: how much of each style's\n"
@@ -167,6 +168,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--log-every" && has_value) options.log_every = std::stoi(args[++i]);
     else if (a == "--autocast-bf16") options.autocast_bf16 = true;
     else if (a == "--style-to-output") transfer_options.style_to_output = true;
+    else if (a == "--trajectory-smoothing" && has_value) transfer_options.trajectory_smoothing = std::stoll(args[++i]);
     else {
       std::cerr << "motionstyle-train " << model << ": unexpected argument '" << a << "'\n" << kUsage;
       return 2;

@@ -52,6 +52,36 @@ TEST(TransferNet, MixingCodesInterpolatesEachFactorAlone) {
   EXPECT_EQ(out.latent.sizes(), (std::vector<int64_t>{1, 4, 32}));
 }
 
+// With trajectory_smoothing the trajectory code keeps the path and drops the stride: a step's
+// rise and fall (every 15 frames) added to a slowly turning path moves z_tj a small fraction
+// of what it moves it with h read whole. The option round-trips through the model's JSON and
+// reads as off from files made before it.
+TEST(TransferNet, TrajectorySmoothingKeepsThePathAndLeavesTheSteps) {
+  const torch::Tensor t = torch::arange(60, torch::kFloat).view({1, 60, 1});
+  const torch::Tensor path = torch::cat({0.5 + 0.01 * t, torch::zeros_like(t), 1.0 + 0.0 * t, 0.02 + 0.0 * t}, 2);
+  const torch::Tensor step = torch::sin(t * (2 * M_PI / 15.0));
+  const torch::Tensor stepping = path + torch::cat({0.3 * step, 0.5 * step, 0.4 * step, torch::zeros_like(t)}, 2);
+  const auto moved_by_steps = [&](int64_t smoothing) {
+    torch::manual_seed(5);
+    nn::TransferNetOptions options;
+    options.trajectory_smoothing = smoothing;
+    nn::TransferNet net(options);
+    net->eval();
+    torch::NoGradGuard no_grad;
+    return (net->encode_trajectory(stepping) - net->encode_trajectory(path)).abs().mean().item<double>();
+  };
+  const double whole = moved_by_steps(0), smoothed = moved_by_steps(31);
+  ASSERT_GT(whole, 1e-3);
+  EXPECT_LT(smoothed, 0.3 * whole);
+
+  nn::TransferNetOptions options;
+  options.trajectory_smoothing = 31;
+  EXPECT_EQ(nn::transfer_net_options_from_json(nn::to_json(options)).value().trajectory_smoothing, 31);
+  auto old = nlohmann::json::parse(nn::to_json(options));
+  old.erase("trajectory_smoothing");
+  EXPECT_EQ(nn::transfer_net_options_from_json(old.dump()).value().trajectory_smoothing, 0);
+}
+
 // A tiny frozen bundle built from the sample clips' statistics, with the sample clips as data.
 struct TinyTransferSetup {
   fs::path root;
