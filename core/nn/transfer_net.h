@@ -26,15 +26,16 @@ struct TransferNetOptions {
   // z_s also scales and shifts the transformer's output per channel and adds an offset to the
   // latent, both zero at initialisation: through the two AdaINs alone the style reaches the
   // latent only after the content's features have been mixed over time, and the outputs'
-  // posture stays near the average of a style (the manifold itself can carry it: a latent
-  // fitted to the real clip on the content's own h comes within 0.35 cm of its posture, the
-  // network within 1.25; `motionstyle-train probe`).
+  // posture stays near the average of a style (a latent fitted to the real clip on the
+  // content's own h comes within 0.35 cm of its posture, the network within 1.25; but the
+  // fitted latents lie far from those the encoder gives real motion, RMS 2.4 against 0.3:
+  // `motionstyle-train probe`).
   bool style_to_output = false;
   // > 1: the trajectory encoder reads h averaged over this many frames (odd; 31 is about a
-  // walker's stride), so z_tj carries the path and leaves the stride's rise and fall, and so the
-  // steps, to z_ct. Read whole, the content's h brought its own steps into H even when the
-  // timing was another clip's (f_delta(H) counted 1.19x the requested touch-downs). 0: h as it
-  // is, as in the paper.
+  // walker's stride), so z_tj carries the path without the stride's rise and fall. It tested
+  // whether the content's own steps reach H through z_tj when the timing is another clip's
+  // (f_delta(H) counts 1.19x the requested touch-downs): with it H counted the same, and style
+  // and path were worse (docs/EVALUATION.md, sixth session). 0: h as it is, as in the paper.
   int64_t trajectory_smoothing = 0;
 };
 
