@@ -62,6 +62,17 @@ torch::Tensor latent_rms(const torch::Tensor& latent) { return latent.pow(2).mea
 
 struct Sums {
   double pairs = 0, before = 0, after = 0, spread = 0, target_spread = 0, latent = 0;
+
+  // A row without fitting (its error before and after alike): the pairs where `used` [B] is 1.
+  void add_unfitted(const torch::Tensor& statistics, const torch::Tensor& target_statistics,
+                    const torch::Tensor& latent_of_row, const torch::Tensor& used) {
+    pairs += used.sum().item<double>();
+    before += (posture_error_cm(statistics, target_statistics) * used).sum().item<double>();
+    after = before;
+    spread += (spread_cm(statistics) * used).sum().item<double>();
+    target_spread += (spread_cm(target_statistics) * used).sum().item<double>();
+    latent += (latent_rms(latent_of_row) * used).sum().item<double>();
+  }
 };
 
 }  // namespace
@@ -109,18 +120,10 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
       const double pairs = static_cast<double>(index.size(0));
       {
         const auto [other, other_found] = data.sample_matching(rng, requests, Split::kValidation);
-        const torch::Tensor error = posture_error_cm(measure.statistics(other.features.index_select(0, index)), target_statistics);
-        const torch::Tensor statistics = measure.statistics(other.features.index_select(0, index));
         torch::NoGradGuard no_grad;
-        const torch::Tensor latent =
-            manifold->encode(other.features.index_select(0, index), other.hip.index_select(0, index)).mean;
-        Sums& s = real[style];
-        s.latent += latent_rms(latent).sum().item<double>();
-        s.pairs += pairs;
-        s.before += error.sum().item<double>();
-        s.after = s.before;
-        s.spread += spread_cm(statistics).sum().item<double>();
-        s.target_spread += spread_cm(target_statistics).sum().item<double>();
+        const torch::Tensor features = other.features.index_select(0, index);
+        const torch::Tensor latent = manifold->encode(features, other.hip.index_select(0, index)).mean;
+        real[style].add_unfitted(measure.statistics(features), target_statistics, latent, torch::ones({index.size(0)}));
       }
       if (!transfer.is_empty()) {
         torch::NoGradGuard no_grad;
@@ -130,13 +133,7 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
                                         transfer->encode_contact_timing(contact, content_hip),
                                         transfer->encode_trajectory(content_hip)};
           const nn::TransferOutput out = transfer->decode(codes, content_hip.size(1));
-          const torch::Tensor statistics = measure.statistics(manifold->decode(out.hip, out.latent));
-          s.pairs += used.sum().item<double>();
-          s.before += (posture_error_cm(statistics, target_statistics) * used).sum().item<double>();
-          s.after = s.before;
-          s.spread += (spread_cm(statistics) * used).sum().item<double>();
-          s.target_spread += (spread_cm(target_statistics) * used).sum().item<double>();
-          s.latent += (latent_rms(out.latent) * used).sum().item<double>();
+          s.add_unfitted(measure.statistics(manifold->decode(out.hip, out.latent)), target_statistics, out.latent, used);
         };
         std::vector<WindowRequest> style_requests;
         for (int64_t i = 0; i < index.size(0); ++i) style_requests.push_back({any_content(rng), static_cast<int>(style), false});
@@ -149,14 +146,8 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
       {
         torch::NoGradGuard no_grad;
         const torch::Tensor latent = manifold->encode(target.features.index_select(0, index), target_hip).mean;
-        const torch::Tensor statistics = measure.statistics(manifold->decode(content_hip, latent));
-        Sums& s = target_latent[style];
-        s.pairs += pairs;
-        s.latent += latent_rms(latent).sum().item<double>();
-        s.before += posture_error_cm(statistics, target_statistics).sum().item<double>();
-        s.after = s.before;
-        s.spread += spread_cm(statistics).sum().item<double>();
-        s.target_spread += spread_cm(target_statistics).sum().item<double>();
+        target_latent[style].add_unfitted(measure.statistics(manifold->decode(content_hip, latent)), target_statistics,
+                                          latent, torch::ones({index.size(0)}));
       }
       for (size_t v = 0; v < kVariantCount; ++v) {
         const Variant& variant = kVariants[v];
