@@ -82,6 +82,114 @@ void lift_lingering_swing(std::vector<Vec3>* tracked, int frames, int joints, co
   }
 }
 
+// Whether contact detection (ContactThresholds' defaults, at the model's 30 fps) reads the foot
+// of `slots` as touching at frame `f`: either joint low and slow.
+bool reads_as_contact(const std::vector<Vec3>& tracked, int frames, int joints, int f, const int slots[2],
+                      const Floors& floors) {
+  const ContactThresholds thresholds;
+  const double max_speed = thresholds.speed_cm_per_s / 30.0;
+  const int a = f > 0 ? f - 1 : 0, b = f > 0 ? f : std::min(1, frames - 1);
+  const double floor[2] = {floors.ankle, floors.toe};
+  for (int j = 0; j < 2; ++j) {
+    const Vec3& p = tracked[static_cast<size_t>(f) * joints + slots[j]];
+    const double speed = length(tracked[static_cast<size_t>(b) * joints + slots[j]] -
+                                tracked[static_cast<size_t>(a) * joints + slots[j]]);
+    if (p.y - floor[j] < thresholds.height_cm && speed < max_speed) return true;
+  }
+  return false;
+}
+
+// Pins the foot of `slots` over each of `stances` whose decoded ankle is near the floor:
+// lowered to the planted clearance and held at its mean ground position, eased in and out over
+// the blend frames. Returns the stances pinned.
+std::vector<ContactSegment> pin_stances(std::vector<Vec3>* tracked, int frames, int joints,
+                                        const std::vector<ContactSegment>& stances, const int slots[2],
+                                        const Floors& floors, double floor) {
+  const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
+  std::vector<ContactSegment> pinned;
+  for (const ContactSegment& segment : stances) {
+    const int start = segment.begin, end = segment.end - 1;  // Inclusive, as the easing counts.
+    double height = 0;
+    for (int f = start; f <= end; ++f) height += at(f, slots[0]).y - floor;
+    if (height / segment.frames() > kMaxPlantedAnkleHeight) continue;
+    pinned.push_back(segment);
+    // How far the foot comes down at each frame of the stance, eased in and out like the pin.
+    std::vector<double> lowering(static_cast<size_t>(segment.frames()));
+    for (int f = start; f <= end; ++f) {
+      lowering[f - start] = std::max(0.0, clearance(*tracked, joints, f, slots, floors) - kPlantedClearance);
+    }
+    for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
+      const int outside = f < start ? start - f : f > end ? f - end : 0;
+      const double weight = 1.0 - static_cast<double>(outside) / (kFootLockBlendFrames + 1);
+      const double down = lowering[std::clamp(f, start, end) - start] * weight;
+      for (int j = 0; j < 2; ++j) at(f, slots[j]).y -= down;
+    }
+    for (int j = 0; j < 2; ++j) {
+      Vec3 mean;
+      for (int f = start; f <= end; ++f) mean += at(f, slots[j]);
+      mean = mean * (1.0 / segment.frames());
+      // Inside the segment: pinned; the blend frames on either side ease toward it.
+      for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
+        const int outside = f < start ? start - f : f > end ? f - end : 0;
+        const double weight = 1.0 - static_cast<double>(outside) / (kFootLockBlendFrames + 1);
+        Vec3& p = at(f, slots[j]);
+        p.x += (mean.x - p.x) * weight;
+        p.z += (mean.z - p.z) * weight;
+      }
+    }
+  }
+  return pinned;
+}
+
+// The blend frames beside `stance`, on the side of `direction` (-1 before, 1 after), that read
+// as touching, nearest first: `joined` those reached from the stance through touching frames
+// only, `cut_off` the others. Half pinned by the easing, a foot that comes down early touches,
+// lifts for a frame and touches again, which any contact detector counts as two steps; easing
+// out, the same after the stance.
+struct TouchesBeside {
+  std::vector<int> joined, cut_off;
+};
+TouchesBeside touches_beside(const std::vector<Vec3>& tracked, int frames, int joints, const ContactSegment& stance,
+                             int direction, const int slots[2], const Floors& floors) {
+  TouchesBeside out;
+  bool joined = true;  // Every frame so far, from the stance outward, reads as touching.
+  for (int k = 1; k <= kFootLockBlendFrames; ++k) {
+    const int f = direction < 0 ? stance.begin - k : stance.end - 1 + k;
+    if (f < 0 || f >= frames) break;
+    joined = joined && reads_as_contact(tracked, frames, joints, f, slots, floors);
+    if (joined) out.joined.push_back(f);
+    else if (reads_as_contact(tracked, frames, joints, f, slots, floors)) out.cut_off.push_back(f);
+  }
+  return out;
+}
+
+// Lifts each touch cut off beside a stance clear of the floor, so that it is not a step; eased
+// over the blend length like a lingering swing's lift, and never into the stance or the frames
+// that join it.
+void lift_touches_beside(std::vector<Vec3>* tracked, int frames, int joints, const std::vector<ContactSegment>& stances,
+                         const int slots[2], const Floors& floors) {
+  std::vector<double> lift(static_cast<size_t>(frames), 0.0);
+  std::vector<bool> held(static_cast<size_t>(frames), false);
+  for (const ContactSegment& stance : stances) {
+    for (int f = stance.begin; f < stance.end; ++f) held[f] = true;
+    for (const int direction : {-1, 1}) {
+      const TouchesBeside t = touches_beside(*tracked, frames, joints, stance, direction, slots, floors);
+      for (const int f : t.joined) held[f] = true;
+      for (const int f : t.cut_off) lift[f] = std::max(0.0, kSwingClearance - clearance(*tracked, joints, f, slots, floors));
+    }
+  }
+  for (int f = 0; f < frames; ++f) {
+    if (held[f]) continue;
+    double up = 0;
+    for (int k = -kFootLockBlendFrames; k <= kFootLockBlendFrames; ++k) {
+      if (f + k < 0 || f + k >= frames) continue;
+      const double weight = 1.0 - static_cast<double>(std::abs(k)) / (kFootLockBlendFrames + 1);
+      up = std::max(up, lift[f + k] * weight);
+    }
+    for (int j = 0; j < 2; ++j) (*tracked)[static_cast<size_t>(f) * joints + slots[j]].y += up;
+  }
+}
+
 }  // namespace
 
 void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted) {
@@ -94,36 +202,9 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
                       floor_of(*tracked, frames, joints, feet[0][1], feet[1][1])};
 
   for (int foot = 0; foot < 2; ++foot) {
-    for (const ContactSegment& segment : contact_segments(planted, foot, frames)) {
-      const int start = segment.begin, end = segment.end - 1;  // Inclusive, as the easing counts.
-      double height = 0;
-      for (int f = start; f <= end; ++f) height += at(f, feet[foot][0]).y - floor;
-      if (height / segment.frames() > kMaxPlantedAnkleHeight) continue;
-      // How far the foot comes down at each frame of the stance, eased in and out like the pin.
-      std::vector<double> lowering(static_cast<size_t>(segment.frames()));
-      for (int f = start; f <= end; ++f) {
-        lowering[f - start] = std::max(0.0, clearance(*tracked, joints, f, feet[foot], floors) - kPlantedClearance);
-      }
-      for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
-        const int outside = f < start ? start - f : f > end ? f - end : 0;
-        const double weight = 1.0 - static_cast<double>(outside) / (kFootLockBlendFrames + 1);
-        const double down = lowering[std::clamp(f, start, end) - start] * weight;
-        for (const int slot : feet[foot]) at(f, slot).y -= down;
-      }
-      for (const int slot : feet[foot]) {
-        Vec3 mean;
-        for (int f = start; f <= end; ++f) mean += at(f, slot);
-        mean = mean * (1.0 / segment.frames());
-        // Inside the segment: pinned; the blend frames on either side ease toward it.
-        for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
-          const int outside = f < start ? start - f : f > end ? f - end : 0;
-          const double weight = 1.0 - static_cast<double>(outside) / (kFootLockBlendFrames + 1);
-          Vec3& p = at(f, slot);
-          p.x += (mean.x - p.x) * weight;
-          p.z += (mean.z - p.z) * weight;
-        }
-      }
-    }
+    const std::vector<ContactSegment> pinned =
+        pin_stances(tracked, frames, joints, contact_segments(planted, foot, frames), feet[foot], floors, floor);
+    lift_touches_beside(tracked, frames, joints, pinned, feet[foot], floors);
     lift_lingering_swing(tracked, frames, joints, planted, foot, feet[foot], floors);
   }
 }

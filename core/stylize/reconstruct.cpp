@@ -89,6 +89,42 @@ Quat rotation_from_features(const float* joint_features) {
   return normalized(quat_from_matrix(matrix_from_six_d(six_d)));
 }
 
+// The most the hips come down for the legs to reach their pinned ankles (model cm): past it
+// the motion's own hip height wins, and the foot is left short of its pin.
+constexpr double kMaxHipDropCm = 4.0;
+// Frames over which the hips ease into and out of a drop, so that they never jump.
+constexpr int kHipDropEaseFrames = 6;
+// The share of a leg's full length that it reaches to: a leg held dead straight looks locked.
+constexpr double kReachShare = 0.995;
+
+// How far the hip joint at `hip` must come straight down for a leg of `length` to reach
+// `ankle` with kReachShare of it; 0 where it reaches already, or where the ankle lies too far
+// sideways for any drop to bring it within reach.
+double hip_drop_to_reach(const Vec3& hip, const Vec3& ankle, double length) {
+  const double reach = kReachShare * length;
+  const Vec3 d = ankle - hip;
+  if (dot(d, d) <= reach * reach) return 0.0;
+  const double sideways = d.x * d.x + d.z * d.z;
+  if (sideways >= reach * reach) return 0.0;
+  // The drop that puts the ankle at reach: -d.y - sqrt(reach^2 - sideways), d.y being negative.
+  return std::max(0.0, -d.y - std::sqrt(reach * reach - sideways));
+}
+
+// The drop at each frame: the largest needed nearby, tapering linearly with the distance in
+// frames, and never more than `most`.
+std::vector<double> eased_hip_drop(const std::vector<double>& needed, double most) {
+  const int frames = static_cast<int>(needed.size());
+  std::vector<double> out(needed.size(), 0.0);
+  for (int f = 0; f < frames; ++f) {
+    for (int k = -kHipDropEaseFrames; k <= kHipDropEaseFrames; ++k) {
+      if (f + k < 0 || f + k >= frames) continue;
+      const double weight = 1.0 - static_cast<double>(std::abs(k)) / (kHipDropEaseFrames + 1);
+      out[f] = std::max(out[f], std::min(needed[f + k], most) * weight);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, const JointNameMap& names,
@@ -126,7 +162,12 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
   poses.translations.resize(static_cast<size_t>(frames) * poses.joints);
   std::vector<Quat> world_rotation(skeleton.joint_count());
   std::vector<Vec3> world_position(skeleton.joint_count());
-  for (int f = 0; f < frames; ++f) {
+  const auto thigh_length = [&](int f, int thigh) { return length(poses.translation(f, aim_child[thigh])); };
+  const auto shin_length = [&](int thigh) { return length(skeleton.joint(thigh_ankle_joint[thigh]).offset); };
+  // 0 for the left leg's thigh, 1 for the right's.
+  const auto foot_of = [&](int thigh) { return feature_joint_names()[aim[thigh]].back() == 'R' ? 1 : 0; };
+  // Frame f's pose, its hips `drop` lower (input units).
+  const auto pose_frame = [&](int f, double drop) {
     const float* row = motion.features.data() + static_cast<size_t>(f) * dimension;
     const Quat facing = root.rotation(f);
     for (int j = 0; j < skeleton.joint_count(); ++j) {
@@ -141,7 +182,8 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
       }
       if (j == hips && slots[j] >= 0) {
         const float* p = row + slots[j] * kFeaturesPerJoint;
-        const Vec3 world = (root.positions[f] + rotate(facing, Vec3{p[0], p[1], p[2]})) * to_input_units;
+        Vec3 world = (root.positions[f] + rotate(facing, Vec3{p[0], p[1], p[2]})) * to_input_units;
+        world.y -= drop;
         poses.translation(f, j) = rotate(conjugate(parent_rotation), world - parent_position);
         world_position[j] = world;
       } else {
@@ -154,16 +196,33 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
         const Vec3 bone = rotate(world_rotation[j], poses.translation(f, aim_child[j]));
         Vec3 target = tracked_at(f, aim[j]);
         if (planted && thigh_ankle[j] >= 0) {
-          const double thigh = length(poses.translation(f, aim_child[j]));
-          const double shin = length(skeleton.joint(thigh_ankle_joint[j]).offset);
-          target = two_bone_knee(world_position[j], tracked_at(f, thigh_ankle[j]), target, thigh, shin);
+          target = two_bone_knee(world_position[j], tracked_at(f, thigh_ankle[j]), target, thigh_length(f, j),
+                                 shin_length(j));
         }
         const Vec3 wanted = target - world_position[j];
         world_rotation[j] = normalized(rotation_between(bone, wanted) * world_rotation[j]);
         poses.rotation(f, j) = normalized(conjugate(parent_rotation) * world_rotation[j]);
       }
     }
+  };
+  std::vector<double> drop(static_cast<size_t>(frames), 0.0);
+  if (planted) {
+    // A pinned ankle can lie a little beyond the leg's reach (the decoded hips are a little
+    // high for it). The leg then points at it but stops short, its foot dragged along with the
+    // hips, and any contact detector reads that foot as lifting off mid-stance. So the hips come
+    // down as far as the planted legs need.
+    std::vector<double> needed(static_cast<size_t>(frames), 0.0);
+    for (int f = 0; f < frames; ++f) {
+      pose_frame(f, 0.0);
+      for (int j = 0; j < skeleton.joint_count(); ++j) {
+        if (thigh_ankle[j] < 0 || f >= static_cast<int>(planted->size()) || !(*planted)[f][foot_of(j)]) continue;
+        needed[f] = std::max(needed[f], hip_drop_to_reach(world_position[j], tracked_at(f, thigh_ankle[j]),
+                                                          thigh_length(f, j) + shin_length(j)));
+      }
+    }
+    drop = eased_hip_drop(needed, kMaxHipDropCm * to_input_units);
   }
+  for (int f = 0; f < frames; ++f) pose_frame(f, drop[f]);
   Clip out = encode_poses(input.clip.skeleton, poses, input.clip.frames > 0 ? input.clip.frame(0) : nullptr);
   if (input.source_frame_time == out.frame_time) return out;
   out = resample(out, input.source_frame_time);

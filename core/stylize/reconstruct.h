@@ -20,8 +20,9 @@ struct GeneratedMotion {
 // the hips' height from the features. Joints the model does not know keep the input's local
 // rotations; offsets and channel order are the input's. `position_scale` is the one the input
 // was analysed with (model cm per input cm). `planted`, when given (per model frame, 30 fps),
-// pins the feet where it says they touch (foot_lock.h). The result is resampled to the input's
-// frame rate.
+// pins the feet where it says they touch (foot_lock.h), the hips coming down (by at most 4 cm)
+// where a planted leg could not otherwise reach its pinned ankle. The result is resampled to the
+// input's frame rate.
 Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, const JointNameMap& names,
                       double position_scale, const ContactLabels* planted = nullptr);
 

@@ -37,6 +37,17 @@ struct Feet {
     }
   }
   Vec3& at(int f, int slot) { return tracked[static_cast<size_t>(f) * joints + slot]; }
+
+  // The left foot comes down early, where it will stand: low and still at frames 7 and 8 (read
+  // as touching at 8, its speed measured from 7), up again at 9, before its stance at 10.
+  void touch_early() {
+    for (int f : {7, 8}) {
+      at(f, ankle_l) = {0.3 * 19.5, 9.0, 0};
+      at(f, toe_l) = {0.3 * 19.5 + 15, 5.0, 0};
+    }
+  }
+  // The lower of the left foot's two joints, above its floor.
+  double left_clearance(int f) { return std::min(at(f, ankle_l).y - 8.0, at(f, toe_l).y); }
 };
 
 TEST(FootLock, AHoveringStanceComesDownToItsFloorAndStaysPut) {
@@ -91,6 +102,20 @@ TEST(FootLock, ASwingThatLingersLowAndSlowIsLiftedClearAndAFastLowOneIsNot) {
   // Eased in: frame 31, in the stance's blend, rises less than the full 2.5 cm.
   EXPECT_LT(feet.at(31, feet.toe_l).y, 12.0 + 2.5);
   for (int f = 24; f < Feet::kFrames; ++f) EXPECT_EQ(feet.at(f, feet.toe_r).y, 1.0) << f;
+}
+
+TEST(FootLock, AnEarlyTouchBesideAStanceIsLiftedSoThatItIsNotAStep) {
+  Feet feet;
+  feet.touch_early();
+  lock_planted_feet(&feet.tracked, Feet::kFrames, feet.planted);
+  EXPECT_GE(feet.left_clearance(8), 3.5 - 1e-9);  // Past contact detection's 3 cm.
+  // Eased onto its neighbours outside the stance: frame 7 rises part of the way.
+  EXPECT_GT(feet.left_clearance(7), 1.0);
+  EXPECT_LT(feet.left_clearance(7), 3.5);
+  for (int f = 10; f < 30; ++f) {  // The stance as the labels gave it.
+    EXPECT_NEAR(feet.at(f, feet.ankle_l).x, 0.3 * 19.5, 1e-9) << f;
+    EXPECT_NEAR(feet.left_clearance(f), 1.0, 1e-9) << f;
+  }
 }
 
 }  // namespace
