@@ -6,6 +6,7 @@
 
 #include "core/motion/contacts.h"
 #include "core/motion/features.h"
+#include "core/motion/resample.h"
 
 namespace motionstyle {
 namespace {
@@ -50,6 +51,24 @@ double clearance(const std::vector<Vec3>& tracked, int joints, int f, const int 
                   tracked[static_cast<size_t>(f) * joints + slots[1]].y - floors.toe);
 }
 
+// Raises the foot of `slots` at each frame by the largest of `lift` within the blend length,
+// tapering linearly with the distance in frames: a lift eased in and out, never applied to a
+// frame where `held(f)` says the foot stays down.
+template <typename Held>
+void apply_eased_lift(std::vector<Vec3>* tracked, int frames, int joints, const std::vector<double>& lift,
+                      const int slots[2], const Held& held) {
+  for (int f = 0; f < frames; ++f) {
+    if (held(f)) continue;
+    double up = 0;
+    for (int k = -kFootLockBlendFrames; k <= kFootLockBlendFrames; ++k) {
+      if (f + k < 0 || f + k >= frames) continue;
+      const double weight = 1.0 - static_cast<double>(std::abs(k)) / (kFootLockBlendFrames + 1);
+      up = std::max(up, lift[f + k] * weight);
+    }
+    for (int j = 0; j < 2; ++j) (*tracked)[static_cast<size_t>(f) * joints + slots[j]].y += up;
+  }
+}
+
 // Lifts the frames of `foot`'s swing that linger low and slow, away from its stances and
 // their blend frames, eased over the blend length and never into a stance.
 void lift_lingering_swing(std::vector<Vec3>* tracked, int frames, int joints, const ContactLabels& planted,
@@ -70,16 +89,7 @@ void lift_lingering_swing(std::vector<Vec3>* tracked, int frames, int joints, co
     if (speed >= kLingeringSpeed) continue;
     lift[f] = std::max(0.0, kSwingClearance - clearance(*tracked, joints, f, slots, floors));
   }
-  for (int f = 0; f < frames; ++f) {
-    if (touches(f)) continue;
-    double up = 0;
-    for (int k = -kFootLockBlendFrames; k <= kFootLockBlendFrames; ++k) {
-      if (f + k < 0 || f + k >= frames) continue;
-      const double weight = 1.0 - static_cast<double>(std::abs(k)) / (kFootLockBlendFrames + 1);
-      up = std::max(up, lift[f + k] * weight);
-    }
-    for (int j = 0; j < 2; ++j) at(f, slots[j]).y += up;
-  }
+  apply_eased_lift(tracked, frames, joints, lift, slots, touches);
 }
 
 // Whether contact detection (ContactThresholds' defaults, at the model's 30 fps) reads the foot
@@ -87,7 +97,7 @@ void lift_lingering_swing(std::vector<Vec3>* tracked, int frames, int joints, co
 bool reads_as_contact(const std::vector<Vec3>& tracked, int frames, int joints, int f, const int slots[2],
                       const Floors& floors) {
   const ContactThresholds thresholds;
-  const double max_speed = thresholds.speed_cm_per_s / 30.0;
+  const double max_speed = thresholds.speed_cm_per_s * kModelFrameTime;
   const int a = f > 0 ? f - 1 : 0, b = f > 0 ? f : std::min(1, frames - 1);
   const double floor[2] = {floors.ankle, floors.toe};
   for (int j = 0; j < 2; ++j) {
@@ -156,9 +166,10 @@ TouchesBeside touches_beside(const std::vector<Vec3>& tracked, int frames, int j
   for (int k = 1; k <= kFootLockBlendFrames; ++k) {
     const int f = direction < 0 ? stance.begin - k : stance.end - 1 + k;
     if (f < 0 || f >= frames) break;
-    joined = joined && reads_as_contact(tracked, frames, joints, f, slots, floors);
+    const bool touching = reads_as_contact(tracked, frames, joints, f, slots, floors);
+    joined = joined && touching;
     if (joined) out.joined.push_back(f);
-    else if (reads_as_contact(tracked, frames, joints, f, slots, floors)) out.cut_off.push_back(f);
+    else if (touching) out.cut_off.push_back(f);
   }
   return out;
 }
@@ -178,16 +189,7 @@ void lift_touches_beside(std::vector<Vec3>* tracked, int frames, int joints, con
       for (const int f : t.cut_off) lift[f] = std::max(0.0, kSwingClearance - clearance(*tracked, joints, f, slots, floors));
     }
   }
-  for (int f = 0; f < frames; ++f) {
-    if (held[f]) continue;
-    double up = 0;
-    for (int k = -kFootLockBlendFrames; k <= kFootLockBlendFrames; ++k) {
-      if (f + k < 0 || f + k >= frames) continue;
-      const double weight = 1.0 - static_cast<double>(std::abs(k)) / (kFootLockBlendFrames + 1);
-      up = std::max(up, lift[f + k] * weight);
-    }
-    for (int j = 0; j < 2; ++j) (*tracked)[static_cast<size_t>(f) * joints + slots[j]].y += up;
-  }
+  apply_eased_lift(tracked, frames, joints, lift, slots, [&](int f) { return held[f]; });
 }
 
 }  // namespace
