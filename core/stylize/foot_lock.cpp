@@ -18,6 +18,9 @@ constexpr double kMaxPlantedAnkleHeight = 6.0;
 // floor (cm): a decoded foot that hovers a few cm up through its stance reads, to any contact
 // detector, as steps broken by frames in the air.
 constexpr double kPlantedClearance = 1.0;
+// The most the lower joint of a pinned foot rises in a frame (cm; 15 cm/s at 30 fps), well
+// under contact detection's 30 cm/s.
+constexpr double kMaxPlantedRise = 0.5;
 // A swinging foot that lingers near the floor, slowly, reads as a touch-down the hip velocity
 // did not take (a shuffle). Away from its stances such a foot is lifted until the lower of the
 // ankle and the toe is this far above its floor (cm), past contact detection's 3 cm.
@@ -128,6 +131,13 @@ std::vector<ContactSegment> pin_stances(std::vector<Vec3>* tracked, int frames, 
     for (int f = start; f <= end; ++f) {
       lowering[f - start] = std::max(0.0, clearance(*tracked, joints, f, slots, floors) - kPlantedClearance);
     }
+    // Nor may the foot rise faster than a planted joint moves: a toe rising a cm in a frame, its
+    // heel already up, reads as lifted off mid-stance.
+    for (int f = start + 1; f <= end; ++f) {
+      const double before = clearance(*tracked, joints, f - 1, slots, floors) - lowering[f - 1 - start];
+      const double now = clearance(*tracked, joints, f, slots, floors) - lowering[f - start];
+      lowering[f - start] += std::max(0.0, now - before - kMaxPlantedRise);
+    }
     for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
       const int outside = f < start ? start - f : f > end ? f - end : 0;
       const double weight = 1.0 - static_cast<double>(outside) / (kFootLockBlendFrames + 1);
@@ -174,6 +184,31 @@ TouchesBeside touches_beside(const std::vector<Vec3>& tracked, int frames, int j
   return out;
 }
 
+// Within this difference of their heights above their floors (cm), the ankle and the toe share
+// the change that makes the foot rigid; past it, the lower joint holds still.
+constexpr double kPivotBlendCm = 1.0;
+
+// Sets the distance from the ankle to the toe of `slots` to `length` at every frame, as the
+// skeleton's foot bone has it when the clip is written (the toe is aimed from the ankle): the
+// joint nearer its floor holds, the other moves along the foot. A heel rising off a planted toe
+// then pivots on the toe instead of dragging it, and the lifts below see the feet as written.
+void make_foot_rigid(std::vector<Vec3>* tracked, int frames, int joints, const int slots[2], const Floors& floors,
+                     double foot_length) {
+  for (int f = 0; f < frames; ++f) {
+    Vec3& ankle = (*tracked)[static_cast<size_t>(f) * joints + slots[0]];
+    Vec3& toe = (*tracked)[static_cast<size_t>(f) * joints + slots[1]];
+    const double distance = length(toe - ankle);
+    if (distance < 1e-6) continue;
+    const Vec3 along = (toe - ankle) * (1.0 / distance);
+    const double excess = distance - foot_length;
+    // The ankle's share: 1 where the toe is the lower by kPivotBlendCm, 0 where the ankle is.
+    const double ankle_share =
+        std::clamp(0.5 + ((ankle.y - floors.ankle) - (toe.y - floors.toe)) / (2 * kPivotBlendCm), 0.0, 1.0);
+    ankle += along * (excess * ankle_share);
+    toe += along * (-excess * (1.0 - ankle_share));
+  }
+}
+
 // Lifts each touch cut off beside a stance clear of the floor, so that it is not a step; eased
 // over the blend length like a lingering swing's lift, and never into the stance or the frames
 // that join it.
@@ -194,7 +229,8 @@ void lift_touches_beside(std::vector<Vec3>* tracked, int frames, int joints, con
 
 }  // namespace
 
-void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted) {
+void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted,
+                       const std::array<double, 2>& foot_lengths) {
   const int joints = static_cast<int>(feature_joint_names().size());
   const int feet[2][2] = {{slot_of("Foot_L"), slot_of("Toes_L")}, {slot_of("Foot_R"), slot_of("Toes_R")}};
   const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
@@ -206,6 +242,7 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
   for (int foot = 0; foot < 2; ++foot) {
     const std::vector<ContactSegment> pinned =
         pin_stances(tracked, frames, joints, contact_segments(planted, foot, frames), feet[foot], floors, floor);
+    if (foot_lengths[foot] > 0) make_foot_rigid(tracked, frames, joints, feet[foot], floors, foot_lengths[foot]);
     lift_touches_beside(tracked, frames, joints, pinned, feet[foot], floors);
     lift_lingering_swing(tracked, frames, joints, planted, foot, feet[foot], floors);
   }

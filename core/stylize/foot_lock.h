@@ -4,6 +4,7 @@
 // ground position, easing in and out, and the knee is placed by two-bone IK so the leg reaches.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "core/motion/contacts.h"
@@ -21,7 +22,11 @@ constexpr int kFootLockBlendFrames = 3;
 // foot touching, cut off from the stance by one in the air, is lifted clear, so that no stance
 // reads as two steps. Away from its stances, a foot that lingers low and slow is lifted clear of
 // the floor, so that it takes no step the labels do not.
-void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted);
+// With `foot_lengths` ({left, right}, model cm; 0 for as decoded), each foot is then made rigid
+// at that length from ankle to toe, as the skeleton will write it: the lower joint holds and the
+// other moves along the foot, so that a heel rising off a planted toe pivots on it.
+void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted,
+                       const std::array<double, 2>& foot_lengths = {0, 0});
 
 // Where the knee goes for the hip at `hip` to put the ankle at `ankle` with bones of lengths
 // `thigh` and `shin`, bending toward `pole` (the decoded knee). An ankle out of reach leaves the

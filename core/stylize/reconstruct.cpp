@@ -83,6 +83,19 @@ std::vector<int> leg_aim_children(const Skeleton& skeleton, const JointNameMap& 
   return aim;
 }
 
+// The skeleton's foot bones, ankle to toe, {left, right} in model cm: 0 for a foot it lacks.
+std::array<double, 2> foot_lengths(const Skeleton& skeleton, const std::vector<int>& aim,
+                                   const std::vector<int>& aim_child, double position_scale) {
+  std::array<double, 2> lengths{0, 0};
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    if (aim[j] < 0) continue;
+    const std::string& child = feature_joint_names()[aim[j]];
+    if (child.rfind("Toes", 0) != 0) continue;
+    lengths[child.back() == 'R' ? 1 : 0] = length(skeleton.joint(aim_child[j]).offset) * position_scale;
+  }
+  return lengths;
+}
+
 Quat rotation_from_features(const float* joint_features) {
   std::array<double, 6> six_d;
   for (int i = 0; i < 6; ++i) six_d[i] = joint_features[3 + i];
@@ -138,10 +151,10 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
       integrate_hip_velocity(motion.hip, input.root.positions[0], input.root.yaw[0]);
   const double to_input_units = 1.0 / position_scale;
   std::vector<Vec3> tracked = tracked_positions(motion, root, frames);
-  if (planted) lock_planted_feet(&tracked, frames, *planted);
   const int tracked_joints = static_cast<int>(feature_joint_names().size());
   std::vector<int> aim_child;
   const std::vector<int> aim = leg_aim_children(skeleton, names, &aim_child);
+  if (planted) lock_planted_feet(&tracked, frames, *planted, foot_lengths(skeleton, aim, aim_child, position_scale));
   // For each thigh (hip joint) of the skeleton: the ankle's feature slot and joint, or -1.
   std::vector<int> thigh_ankle(skeleton.joint_count(), -1), thigh_ankle_joint(skeleton.joint_count(), -1);
   for (int j = 0; j < skeleton.joint_count(); ++j) {

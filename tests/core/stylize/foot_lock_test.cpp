@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -116,6 +117,43 @@ TEST(FootLock, AnEarlyTouchBesideAStanceIsLiftedSoThatItIsNotAStep) {
     EXPECT_NEAR(feet.at(f, feet.ankle_l).x, 0.3 * 19.5, 1e-9) << f;
     EXPECT_NEAR(feet.left_clearance(f), 1.0, 1e-9) << f;
   }
+}
+
+TEST(FootLock, AHeelRisingOffAPlantedToePivotsOnTheToeAtTheFootsLength) {
+  Feet feet;
+  // The toe is the lower joint (3 cm up against the ankle's 4), and over the stance's last
+  // four frames the heel rises 2 cm a frame while the toe stays down.
+  for (int f = 10; f < 30; ++f) {
+    feet.at(f, feet.toe_l).y = 3.0;
+    feet.at(f, feet.ankle_l).y = 12.0 + (f >= 26 ? 2.0 * (f - 25) : 0.0);
+  }
+  const double foot_length = std::hypot(15.0, 9.0);  // The decoded foot's, standing flat.
+  lock_planted_feet(&feet.tracked, Feet::kFrames, feet.planted, {foot_length, length(Vec3{15, -8, 0})});
+  for (int f = 10; f < 30; ++f) {
+    // The toe holds still at the planted clearance, where its pin puts it...
+    EXPECT_NEAR(feet.at(f, feet.toe_l).y, 1.0, 1e-9) << f;
+    EXPECT_NEAR(feet.at(f, feet.toe_l).x, 0.3 * 19.5 + 15, 1e-9) << f;
+  }
+  // ...and the heel turns up about it, the foot as long as the skeleton's, at every frame.
+  EXPECT_GT(feet.at(29, feet.ankle_l).y, feet.at(25, feet.ankle_l).y + 3.0);
+  for (int f = 0; f < Feet::kFrames; ++f) {
+    EXPECT_NEAR(length(feet.at(f, feet.toe_l) - feet.at(f, feet.ankle_l)), foot_length, 1e-9) << f;
+  }
+}
+
+TEST(FootLock, APlantedFootRisesNoFasterThanAPlantedJointMoves) {
+  Feet feet;
+  // Mid-stance the decoded foot jumps 2 cm up in a frame, its toe from the floor to 2 cm up:
+  // lowered to the planted clearance alone, it would still rise a cm in that frame.
+  for (int f = 10; f < 30; ++f) {
+    feet.at(f, feet.toe_l).y = f < 20 ? 0.0 : 2.0;
+    feet.at(f, feet.ankle_l).y = f < 20 ? 10.0 : 12.0;
+  }
+  lock_planted_feet(&feet.tracked, Feet::kFrames, feet.planted);
+  for (int f = 11; f < 30; ++f) {
+    EXPECT_LE(feet.at(f, feet.toe_l).y - feet.at(f - 1, feet.toe_l).y, 0.5 + 1e-9) << f;
+  }
+  EXPECT_NEAR(feet.at(29, feet.toe_l).y, 1.0, 1e-9);  // Caught up by the stance's end.
 }
 
 }  // namespace

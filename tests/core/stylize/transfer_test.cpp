@@ -182,7 +182,9 @@ TEST(Transfer, EachStepIsOneStanceInTheWrittenClip) {
   // written on the skeleton, each stance must still read as one (the leg reaching its pinned
   // ankle, the easing into and out of the pin touching nowhere else). The three pairs of sample
   // clips where it was worst: 37 of 133 touch-downs were broken stances before the hips came
-  // down for the legs and the touches beside a stance were lifted, 23 of 114 after.
+  // down for the legs and the touches beside a stance were lifted, 23 of 114 after; 10 of 93
+  // once the foot was made rigid (pivoting on its lower joint) and a planted foot rose no
+  // faster than a planted joint moves.
   const std::pair<const char*, const char*> pairs[] = {{kElderly, kWalk}, {kElderly, kRun}, {kWalk, kRun}};
   int broken = 0, touch_downs = 0;
   for (const auto& [content, timing] : pairs) {
@@ -193,7 +195,7 @@ TEST(Transfer, EachStepIsOneStanceInTheWrittenClip) {
     broken += broken_stances(out.contacts);
     touch_downs += count_touch_downs(out.contacts);
   }
-  EXPECT_LT(broken, 0.25 * touch_downs) << broken << " of " << touch_downs;
+  EXPECT_LT(broken, 0.15 * touch_downs) << broken << " of " << touch_downs;
 }
 
 TEST(Transfer, AMotionOnTheSpotStaysOnTheSpot) {
