@@ -162,17 +162,20 @@ std::vector<ContactSegment> pin_stances(std::vector<Vec3>* tracked, int frames, 
 }
 
 // The blend frames beside `stance`, on the side of `direction` (-1 before, 1 after), that read
-// as touching, nearest first: `joined` those reached from the stance through touching frames
-// only, `cut_off` the others. Half pinned by the easing, a foot that comes down early touches,
-// lifts for a frame and touches again, which any contact detector counts as two steps; easing
-// out, the same after the stance.
+// as touching, nearest first: `joined` those reached from the stance's own edge through
+// touching frames only, `cut_off` the others. Half pinned by the easing, a foot that comes down
+// early touches, lifts for a frame and touches again, which any contact detector counts as two
+// steps; easing out, the same after the stance. The edge itself may read as lifted (the pin's
+// last step onto its mean moves it faster than a planted foot): then every touch beside it is
+// cut off. Touches further out are the lingering swing's to lift.
 struct TouchesBeside {
   std::vector<int> joined, cut_off;
 };
 TouchesBeside touches_beside(const std::vector<Vec3>& tracked, int frames, int joints, const ContactSegment& stance,
                              int direction, const int slots[2], const Floors& floors) {
   TouchesBeside out;
-  bool joined = true;  // Every frame so far, from the stance outward, reads as touching.
+  // Every frame so far, from the stance's edge outward, reads as touching.
+  bool joined = reads_as_contact(tracked, frames, joints, direction < 0 ? stance.begin : stance.end - 1, slots, floors);
   for (int k = 1; k <= kFootLockBlendFrames; ++k) {
     const int f = direction < 0 ? stance.begin - k : stance.end - 1 + k;
     if (f < 0 || f >= frames) break;

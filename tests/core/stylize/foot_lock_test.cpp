@@ -119,6 +119,20 @@ TEST(FootLock, AnEarlyTouchBesideAStanceIsLiftedSoThatItIsNotAStep) {
   }
 }
 
+TEST(FootLock, ATouchBesideAStanceWhoseFirstFrameReadsLiftedIsLiftedToo) {
+  Feet feet;
+  // Frames 8 and 9 still at the stance's height, 2 and 5 cm ahead of where it will stand:
+  // eased toward the pin, 9 sits still enough to touch, and the stance's first frame, the
+  // pin's last 1.25 cm step, reads as lifted: a touch, a frame in the air, then the stance.
+  feet.at(8, feet.ankle_l) = {0.3 * 19.5 + 2, 11.0, 0};
+  feet.at(8, feet.toe_l) = {0.3 * 19.5 + 17, 4.0, 0};
+  feet.at(9, feet.ankle_l) = {0.3 * 19.5 + 5, 11.0, 0};
+  feet.at(9, feet.toe_l) = {0.3 * 19.5 + 20, 4.0, 0};
+  lock_planted_feet(&feet.tracked, Feet::kFrames, feet.planted);
+  EXPECT_GE(feet.left_clearance(9), 3.5 - 1e-9);
+  for (int f = 10; f < 30; ++f) EXPECT_NEAR(feet.left_clearance(f), 1.0, 1e-9) << f;  // The stance as it was.
+}
+
 TEST(FootLock, AHeelRisingOffAPlantedToePivotsOnTheToeAtTheFootsLength) {
   Feet feet;
   // The toe is the lower joint (3 cm up against the ankle's 4), and over the stance's last

@@ -184,7 +184,8 @@ TEST(Transfer, EachStepIsOneStanceInTheWrittenClip) {
   // clips where it was worst: 37 of 133 touch-downs were broken stances before the hips came
   // down for the legs and the touches beside a stance were lifted, 23 of 114 after; 10 of 93
   // once the foot was made rigid (pivoting on its lower joint) and a planted foot rose no
-  // faster than a planted joint moves.
+  // faster than a planted joint moves; 4 of 87 once a touch beside a stance whose own edge
+  // reads lifted was lifted too.
   const std::pair<const char*, const char*> pairs[] = {{kElderly, kWalk}, {kElderly, kRun}, {kWalk, kRun}};
   int broken = 0, touch_downs = 0;
   for (const auto& [content, timing] : pairs) {
@@ -195,7 +196,7 @@ TEST(Transfer, EachStepIsOneStanceInTheWrittenClip) {
     broken += broken_stances(out.contacts);
     touch_downs += count_touch_downs(out.contacts);
   }
-  EXPECT_LT(broken, 0.15 * touch_downs) << broken << " of " << touch_downs;
+  EXPECT_LT(broken, 0.08 * touch_downs) << broken << " of " << touch_downs;
 }
 
 TEST(Transfer, AMotionOnTheSpotStaysOnTheSpot) {
