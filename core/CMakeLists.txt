@@ -60,6 +60,7 @@ add_library(motionstyle_core
   train/model_report.cpp
   train/model_trainers.cpp
   train/posture_loss.cpp
+  train/slow_part.cpp
   train/stride_speed_loss.cpp
   train/trainer.cpp
   train/training_set.cpp

@@ -45,6 +45,7 @@ add_executable(motionstyle_nn_tests
   core/nn/precision_test.cpp
   core/train/manifold_probe_test.cpp
   core/train/posture_loss_test.cpp
+  core/train/slow_part_test.cpp
   core/train/stride_speed_loss_test.cpp
   core/train/training_test.cpp
   core/train/transfer_training_test.cpp

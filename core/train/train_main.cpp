@@ -26,7 +26,7 @@ const char* kUsage =
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
     "                         [--spread-weight F] [--style-weight F] [--posture-weight F]\n"
     "                         [--posture-gaussian] [--posture-spread-weight F]\n"
-    "                         [--bounce-from-style] [--foot-weight F]\n"
+    "                         [--bounce-from-style] [--sway-from-style] [--foot-weight F]\n"
     "                         [--timing-bounce-weight F] [--timing-bounce-moving-only]\n"
     "                         [--stride-speed-weight F]\n"
     "                         [--timing-weight F] [--timing-cross-entropy] [--init FILE]\n"
@@ -50,6 +50,8 @@ const char* kUsage =
     "    count this many times the means' (default 1);\n"
     "    --bounce-from-style: the hip's vertical velocity is the style's (the posture loss\n"
     "    reaches it; H is held to the content's h on the ground channels only);\n"
+    "    --sway-from-style: so are its sideways and yaw-rate velocity's fast parts (the posture\n"
+    "    loss reaches them; H is held to the content's h there by the slow part only);\n"
     "    --timing-bounce-weight: on steps whose contact timing is the style clip's, H's vertical\n"
     "    channel held to that clip's h (default 0); --timing-bounce-moving-only: that only where\n"
     "    the content and the style clip both move; --stride-speed-weight: on those steps, the\n"
@@ -157,6 +159,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--posture-gaussian") transfer_weights.posture_gaussian = true;
     else if (a == "--posture-spread-weight" && has_value) transfer_weights.posture_spread = std::stod(args[++i]);
     else if (a == "--bounce-from-style") transfer_weights.bounce_from_style = true;
+    else if (a == "--sway-from-style") transfer_weights.sway_from_style = true;
     else if (a == "--timing-bounce-weight" && has_value) transfer_weights.timing_bounce = std::stod(args[++i]);
     else if (a == "--timing-bounce-moving-only") transfer_weights.timing_bounce_moving_only = true;
     else if (a == "--stride-speed-weight" && has_value) transfer_weights.stride_speed = std::stod(args[++i]);

@@ -7,9 +7,11 @@
 
 #include "core/nn/hip_path.h"
 #include "core/nn/model_options.h"
+#include "core/stylize/path_correction.h"
 #include "core/train/network_trainer.h"
 #include "core/train/foot_contact_loss.h"
 #include "core/train/posture_loss.h"
+#include "core/train/slow_part.h"
 #include "core/train/stride_speed_loss.h"
 
 namespace motionstyle {
@@ -42,6 +44,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["posture_gaussian"] = weights_.posture_gaussian;
     j["posture_spread"] = weights_.posture_spread;
     j["bounce_from_style"] = weights_.bounce_from_style;
+    j["sway_from_style"] = weights_.sway_from_style;
     j["timing_bounce_weight"] = weights_.timing_bounce;
     j["timing_bounce_moving_only"] = weights_.timing_bounce_moving_only;
     j["stride_speed_weight"] = weights_.stride_speed;
@@ -76,10 +79,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     const torch::Tensor path_error =
         (nn::project_hip_path(out.hip * hip_scale_) - nn::project_hip_path(c.hip * hip_scale_)) / 10.0;
     torch::Tensor tj = 0.2 * path_error.pow(2).mean();
-    if (!timing_from_style) {
-      const torch::Tensor hip_error = (out.hip - c.hip).pow(2);
-      tj = tj + (weights_.bounce_from_style ? hip_error.index_select(2, ground_channels_) : hip_error).mean();
-    }
+    if (!timing_from_style) tj = tj + hip_hold_error(out.hip, c.hip);
     // Contact timing through the frozen f_delta.
     const torch::Tensor ctt = weights_.timing_cross_entropy
         ? torch::binary_cross_entropy_with_logits(frozen_->contact_net()->forward(out.hip),
@@ -199,12 +199,36 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     return *foot_speed_;
   }
 
-  // H as the posture loss sees it: detached, but for its vertical channel with bounce_from_style.
+  // H as the posture loss sees it: detached, but for its vertical channel with bounce_from_style
+  // and its sideways and yaw-rate channels with sway_from_style.
   torch::Tensor posture_hip(const torch::Tensor& hip) const {
-    if (!weights_.bounce_from_style) return hip.detach();
-    const torch::Tensor vertical = torch::zeros({1, 1, hip.size(2)});
-    vertical[0][0][kVerticalChannel] = 1.0;
-    return hip.detach() * (1 - vertical) + hip * vertical;
+    if (!weights_.bounce_from_style && !weights_.sway_from_style) return hip.detach();
+    torch::Tensor reached = torch::zeros({1, 1, hip.size(2)});
+    if (weights_.bounce_from_style) reached[0][0][kVerticalChannel] = 1.0;
+    if (weights_.sway_from_style) reached = reached + sway_channels(hip);
+    return hip.detach() * (1 - reached) + hip * reached;
+  }
+
+  // 1 on H's sideways and yaw-rate channels, [1, 1, 4].
+  static torch::Tensor sway_channels(const torch::Tensor& hip) {
+    torch::Tensor mask = torch::zeros({1, 1, hip.size(2)});
+    mask[0][0][0] = 1.0;
+    mask[0][0][3] = 1.0;
+    return mask;
+  }
+
+  // L_tj's hold of H on the content's h: the squared difference on every channel but the
+  // vertical with bounce_from_style; with sway_from_style, on the sideways and yaw-rate
+  // channels the difference of their slow parts.
+  torch::Tensor hip_hold_error(const torch::Tensor& hip, const torch::Tensor& content) const {
+    torch::Tensor error = (hip - content).pow(2);
+    if (weights_.sway_from_style) {
+      const torch::Tensor slow_error =
+          (slow_part(hip, kPathCorrectionSigmaFrames) - slow_part(content, kPathCorrectionSigmaFrames)).pow(2);
+      const torch::Tensor sway = sway_channels(hip);
+      error = error * (1 - sway) + slow_error * sway;
+    }
+    return (weights_.bounce_from_style ? error.index_select(2, ground_channels_) : error).mean();
   }
 
   const PostureMeasure& posture_measure(const TrainingSet& data) {

@@ -38,6 +38,13 @@ struct TransferLossWeights {
   // ground channels stay detached), and H is pulled toward the content's h on the ground
   // channels only. The path and the contact timing keep their own losses.
   bool bounce_from_style = false;
+  // The hip's sway and twist are the style's too: the posture loss reaches H's sideways and
+  // yaw-rate channels, and on those H is held to the content's h by their slow part only (the
+  // split the engine's path correction makes, core/stylize/path_correction.h), which keeps the
+  // path. The manifold poses active's trunk and arms from them: decoded with the style clip's
+  // sway and twist (their fast part) over the content's path, active transfers read as active
+  // by posture 0.80 of the time, against 0.51 with the network's H (docs/EVALUATION.md).
+  bool sway_from_style = false;
   // > 0: on the steps whose contact timing is the style clip's, H's vertical channel is held to
   // that clip's h with this weight. The hip's bounce marks the steps, so this supervises the
   // timing directly where f_delta alone lets touch-downs flicker.

@@ -181,6 +181,18 @@ TEST(Training, TransferNetAddsEachOptionalTermAtItsWeight) {
   EXPECT_GT(named(entropy_steps[0].second, "ctt"), named(plain[0].second, "ctt") + 1e-3);
   EXPECT_NEAR(entropy_steps[0].first - plain[0].first,
               0.5 * (named(entropy_steps[0].second, "ctt") - named(plain[0].second, "ctt")), 1e-4);
+
+  // With the sway the style's, H is held to the content's h on the sideways and yaw channels by
+  // their slow part only: less to pay where the timing is the content's, the same where it is
+  // the style clip's (only the path holds H there). The posture it decodes is the same; only
+  // what its gradient reaches differs.
+  TransferLossWeights sway;
+  sway.sway_from_style = true;
+  const auto [sway_steps, sway_parameters] = two_steps(sway);
+  EXPECT_TRUE(sway_parameters["sway_from_style"].get<bool>());
+  EXPECT_LT(named(sway_steps[0].second, "tj"), named(plain[0].second, "tj") - 1e-6);
+  EXPECT_NEAR(named(sway_steps[1].second, "tj"), named(plain[1].second, "tj"), 1e-6);
+  EXPECT_NEAR(named(sway_steps[0].second, "posture"), named(plain[0].second, "posture"), 1e-6);
 }
 
 TEST(Training, TransferNetLossFallsAgainstFrozenModels) {
