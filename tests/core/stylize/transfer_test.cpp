@@ -185,7 +185,7 @@ TEST(Transfer, EachStepIsOneStanceInTheWrittenClip) {
   // down for the legs and the touches beside a stance were lifted, 23 of 114 after; 10 of 93
   // once the foot was made rigid (pivoting on its lower joint) and a planted foot rose no
   // faster than a planted joint moves; 4 of 87 once a touch beside a stance whose own edge
-  // reads lifted was lifted too.
+  // reads lifted was lifted too (5 of 89 with the TransferNet that leaves the sway to the style).
   const std::pair<const char*, const char*> pairs[] = {{kElderly, kWalk}, {kElderly, kRun}, {kWalk, kRun}};
   int broken = 0, touch_downs = 0;
   for (const auto& [content, timing] : pairs) {
