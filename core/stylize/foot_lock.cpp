@@ -191,7 +191,7 @@ TouchesBeside touches_beside(const std::vector<Vec3>& tracked, int frames, int j
 // the change that makes the foot rigid; past it, the lower joint holds still.
 constexpr double kPivotBlendCm = 1.0;
 
-// Sets the distance from the ankle to the toe of `slots` to `length` at every frame, as the
+// Sets the distance from the ankle to the toe of `slots` to `foot_length` at every frame, as the
 // skeleton's foot bone has it when the clip is written (the toe is aimed from the ankle): the
 // joint nearer its floor holds, the other moves along the foot. A heel rising off a planted toe
 // then pivots on the toe instead of dragging it, and the lifts below see the feet as written.

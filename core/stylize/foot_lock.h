@@ -18,7 +18,7 @@ constexpr int kFootLockBlendFrames = 3;
 // Pins, in `tracked` (frames x feature joints, world, model cm), the ankle and toe of each foot
 // over every segment where `planted` says it touches and the decoded ankle is near the floor:
 // their ground-plane (x, z) held at the segment's mean, and the foot lowered where the lower of
-// the two is more than 1 cm above its floor. Beside a stance, a frame where the easing leaves the
+// the two is more than 1 cm above its floor or rises faster than 0.5 cm a frame. Beside a stance, a frame where the easing leaves the
 // foot touching, cut off from the stance by one in the air, is lifted clear, so that no stance
 // reads as two steps. Away from its stances, a foot that lingers low and slow is lifted clear of
 // the floor, so that it takes no step the labels do not.
