@@ -203,18 +203,10 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   // and its sideways and yaw-rate channels with sway_from_style.
   torch::Tensor posture_hip(const torch::Tensor& hip) const {
     if (!weights_.bounce_from_style && !weights_.sway_from_style) return hip.detach();
-    torch::Tensor reached = torch::zeros({1, 1, hip.size(2)});
+    torch::Tensor reached = torch::zeros({1, 1, 4});
     if (weights_.bounce_from_style) reached[0][0][kVerticalChannel] = 1.0;
-    if (weights_.sway_from_style) reached = reached + sway_channels(hip);
+    if (weights_.sway_from_style) reached = reached + sway_channels_;
     return hip.detach() * (1 - reached) + hip * reached;
-  }
-
-  // 1 on H's sideways and yaw-rate channels, [1, 1, 4].
-  static torch::Tensor sway_channels(const torch::Tensor& hip) {
-    torch::Tensor mask = torch::zeros({1, 1, hip.size(2)});
-    mask[0][0][0] = 1.0;
-    mask[0][0][3] = 1.0;
-    return mask;
   }
 
   // L_tj's hold of H on the content's h: the squared difference on every channel but the
@@ -225,8 +217,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     if (weights_.sway_from_style) {
       const torch::Tensor slow_error =
           (slow_part(hip, kPathCorrectionSigmaFrames) - slow_part(content, kPathCorrectionSigmaFrames)).pow(2);
-      const torch::Tensor sway = sway_channels(hip);
-      error = error * (1 - sway) + slow_error * sway;
+      error = error * (1 - sway_channels_) + slow_error * sway_channels_;
     }
     return (weights_.bounce_from_style ? error.index_select(2, ground_channels_) : error).mean();
   }
@@ -280,6 +271,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   std::optional<FootSpeed> foot_speed_;  // Built on first use, from the data's statistics.
   torch::Tensor hip_scale_;
   const torch::Tensor ground_channels_ = torch::tensor({0, 2, 3}, torch::kInt64);  // x, z, yaw rate.
+  const torch::Tensor sway_channels_ = torch::tensor({1.0f, 0.0f, 0.0f, 1.0f}).view({1, 1, 4});  // x, yaw rate.
   int64_t step_ = 0;
 };
 
