@@ -47,6 +47,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["sway_from_style"] = weights_.sway_from_style;
     j["timing_bounce_weight"] = weights_.timing_bounce;
     j["timing_bounce_moving_only"] = weights_.timing_bounce_moving_only;
+    j["timing_sway_weight"] = weights_.timing_sway;
     j["stride_speed_weight"] = weights_.stride_speed;
     j["foot_weight"] = weights_.foot;
     j["timing_weight"] = weights_.timing;
@@ -97,6 +98,10 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       const torch::Tensor bounce = (bounce_per_pair * bounce_pairs).sum() / bounce_pairs.sum().clamp_min(1.0);
       if (weights_.timing_bounce > 0) total = total + weights_.timing_bounce * bounce;
       losses.emplace_back("timing_bounce", bounce.item<double>());
+      const torch::Tensor sway_per_pair = ((fast_part(out.hip) - fast_part(s.hip)).pow(2) * sway_channels_).sum(2).mean(1) / 2;
+      const torch::Tensor sway = (sway_per_pair * bounce_pairs).sum() / bounce_pairs.sum().clamp_min(1.0);
+      if (weights_.timing_sway > 0) total = total + weights_.timing_sway * sway;
+      losses.emplace_back("timing_sway", sway.item<double>());
       const torch::Tensor stride = stride_speed_loss(out.hip * hip_scale_, s.hip * hip_scale_, c.hip * hip_scale_);
       if (weights_.stride_speed > 0) total = total + weights_.stride_speed * stride;
       losses.emplace_back("stride_speed", stride.item<double>());
@@ -208,6 +213,9 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     if (weights_.sway_from_style) reached = reached + sway_channels_;
     return hip.detach() * (1 - reached) + hip * reached;
   }
+
+  // The stride's rhythm in h: what the path correction's split leaves beside the slow part.
+  static torch::Tensor fast_part(const torch::Tensor& hip) { return hip - slow_part(hip, kPathCorrectionSigmaFrames); }
 
   // L_tj's hold of H on the content's h: the squared difference on every channel but the
   // vertical with bounce_from_style; with sway_from_style, on the sideways and yaw-rate

@@ -53,6 +53,11 @@ struct TransferLossWeights {
   // (pairs_that_both_move): where one stands, the style clip's bounce marks steps the content's
   // path cannot take, or none where it must.
   bool timing_bounce_moving_only = false;
+  // > 0: on those steps, the fast part of H's sideways and yaw-rate channels (the stride's sway
+  // and twist, what slow_part leaves) is held to that clip's with this weight, on the same pairs
+  // as the bounce. With sway_from_style the posture loss moves them too, and on a content that
+  // stands it pulls them toward standing still, where the requested steps need them.
+  double timing_sway = 0.0;
   // > 0: on those steps, the ground speed's profile within the window (speed over its window
   // mean) is held to the style clip's, for pairs where both move. The path loss keeps the
   // integral; the profile is how the style paces a stride.

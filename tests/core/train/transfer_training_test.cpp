@@ -145,24 +145,30 @@ TEST(Training, TransferNetAddsEachOptionalTermAtItsWeight) {
   TransferLossWeights weighted;
   weighted.timing_bounce = 2.0;
   weighted.stride_speed = 3.0;
+  weighted.timing_sway = 4.0;
   const auto [with_terms, parameters] = two_steps(weighted);
   EXPECT_DOUBLE_EQ(parameters["timing_bounce_weight"].get<double>(), 2.0);
   EXPECT_DOUBLE_EQ(parameters["stride_speed_weight"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(parameters["timing_sway_weight"].get<double>(), 4.0);
   // The content's timing: neither term applies.
   EXPECT_NEAR(with_terms[0].first, plain[0].first, 1e-5);
   const Losses& style_step = plain[1].second;
-  const double added = 2.0 * named(style_step, "timing_bounce") + 3.0 * named(style_step, "stride_speed");
+  const double added = 2.0 * named(style_step, "timing_bounce") + 3.0 * named(style_step, "stride_speed") +
+                       4.0 * named(style_step, "timing_sway");
+  ASSERT_GT(named(style_step, "timing_sway"), 1e-6);
   ASSERT_GT(added, 1e-4);
   EXPECT_NEAR(with_terms[1].first - plain[1].first, added, 1e-4 * (1.0 + added));
 
-  // Held on moving pairs only, the bounce term averages over fewer pairs, or is 0 with none.
+  // Held on moving pairs only, the bounce and sway terms average over fewer pairs, or are 0 with none.
   TransferLossWeights moving = weighted;
   moving.timing_bounce_moving_only = true;
   const auto [masked, masked_parameters] = two_steps(moving);
   EXPECT_TRUE(masked_parameters["timing_bounce_moving_only"].get<bool>());
   EXPECT_NEAR(named(masked[1].second, "stride_speed"), named(style_step, "stride_speed"), 1e-6);
   EXPECT_NEAR(masked[1].first - plain[1].first,
-              2.0 * named(masked[1].second, "timing_bounce") + 3.0 * named(style_step, "stride_speed"), 1e-4 * (1.0 + added));
+              2.0 * named(masked[1].second, "timing_bounce") + 3.0 * named(style_step, "stride_speed") +
+                  4.0 * named(masked[1].second, "timing_sway"),
+              1e-4 * (1.0 + added));
 
   // The posture loss's spread weight changes the posture term, and is recorded.
   TransferLossWeights spread;
