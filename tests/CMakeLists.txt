@@ -59,6 +59,7 @@ gtest_discover_tests(motionstyle_nn_tests DISCOVERY_TIMEOUT 120)
 
 # Tests of the engine on the bundled model. No libtorch headers here: only the engine's own.
 add_executable(motionstyle_stylize_tests
+  core/evaluation/evaluation_test.cpp
   core/evaluation/posture_classifier_test.cpp
   core/evaluation/filmstrip_test.cpp
   core/evaluation/proportions_test.cpp

@@ -217,6 +217,7 @@ class Table {
 struct Planned {
   int row;
   Expectation expect;
+  int also_row = -1;  // A second row the same output counts in, if any.
 };
 
 // The verdict other than `style` that the posture classifier gave most often to outputs meant to
@@ -304,6 +305,9 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   const int style1_adain = table.row("Style 1.0", kAdain);
   const int style05 = table.row("Style 0.5", kOurs);
   const int contact1 = table.row("Contact 1.0", kOurs);
+  // The same outputs but for the pairs that ask a content which travels to take the timing of a
+  // clip that stands: no output keeps both that path and those (no) steps.
+  const int contact1_feasible = table.row("Contact 1.0", "Ours, but locomotion timed by a clip that stands");
   const int contact1_content = table.row("Contact 1.0", kContent);
   const int contact1_ablation = table.row("Contact 1.0", kAblation);
   const int contact1_adain = table.row("Contact 1.0", kAdain);
@@ -370,7 +374,10 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
       add(style1, {1, 0, 0}, 1, std::nullopt, keep);
       add(style1_ablation, {1, 0, 0}, 1, content, keep);
       add(style05, {0.5, 0, 0}, 1, std::nullopt, keep);
+      const bool stands = path_length(content_path) < kInPlacePathCm;
+      const bool style_stands = path_length(s.analysis.root) < kInPlacePathCm;
       add(contact1, {1, 1, 0}, 1, std::nullopt, {content_path, &s.analysis.contacts, s.style});
+      if (stands || !style_stands) planned.back().also_row = contact1_feasible;
       add(contact1_ablation, {1, 1, 0}, 1, content, {content_path, &s.analysis.contacts, s.style});
       add(contact05, {1, 0.5, 0}, 1, std::nullopt, {content_path, nullptr, s.style});
       add(trajectory1, {1, 0, 1}, 1, std::nullopt, {style_path, &c.analysis.contacts, s.style});
@@ -379,7 +386,6 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
       add(scaling15, {1, 0, 0}, 1.5, std::nullopt, {path_of(c.analysis.hip, content_path, 1.5), &c.analysis.contacts, s.style});
       add(replacing, {1, 0, 0}, 1, style, {style_path, &s.analysis.contacts, s.style});
 
-      const bool stands = path_length(content_path) < kInPlacePathCm;
       const int kind = stands ? in_place : locomotion;
       add(kind, {1, 0, 0}, 1, std::nullopt, keep);
       table.measure(stands ? in_place_content : locomotion_content, c.clip, keep);
@@ -388,7 +394,6 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
         projected.push_back({in_place_projected, keep});
       }
       {
-        const bool style_stands = path_length(s.analysis.root) < kInPlacePathCm;
         const auto [timing_ours, timing_content] = timing_by_kind[stands][style_stands];
         const Expectation timing{content_path, &s.analysis.contacts, s.style};
         add(timing_ours, {1, 1, 0}, 1, std::nullopt, timing);
@@ -444,6 +449,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     for (size_t i = 0; i < results.size(); ++i) {
       if (!results[i].ok()) return Status::Error("transfer failed: " + results[i].message());
       table.measure(planned[i].row, results[i].value().clip, planned[i].expect);
+      if (planned[i].also_row >= 0) table.measure(planned[i].also_row, results[i].value().clip, planned[i].expect);
       if (planned[i].row == style1_ablation) {
         projections.push_back({{results[i].value().clip, {}}, 1.0, std::nullopt});
         projected.push_back({projected_ablation, {planned[i].expect.path, nullptr, planned[i].expect.style}});
