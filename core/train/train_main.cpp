@@ -28,7 +28,8 @@ const char* kUsage =
     "                         [--posture-gaussian] [--posture-spread-weight F]\n"
     "                         [--bounce-from-style] [--sway-from-style] [--foot-weight F]\n"
     "                         [--timing-bounce-weight F] [--timing-bounce-moving-only]\n"
-    "                         [--timing-sway-weight F] [--stride-speed-weight F]\n"
+    "                         [--timing-sway-weight F] [--timing-owns-rhythm]\n"
+    "                         [--stride-speed-weight F]\n"
     "                         [--timing-weight F] [--timing-cross-entropy] [--init FILE]\n"
     "                         [--checkpoint-every N] [--log-every N] [--autocast-bf16]\n"
     "                         [--style-to-output] [--trajectory-smoothing N]\n"
@@ -56,7 +57,8 @@ const char* kUsage =
     "    channel held to that clip's h (default 0); --timing-bounce-moving-only: that only where\n"
     "    the content and the style clip both move; --timing-sway-weight: on those steps, the\n"
     "    fast part of H's sideways and yaw-rate channels held to that clip's, on the same pairs\n"
-    "    (default 0); --stride-speed-weight: on those steps, the\n"
+    "    (default 0); --timing-owns-rhythm: on those steps the posture loss does not reach H;\n"
+    "    --stride-speed-weight: on those steps, the\n"
     "    ground speed over its window mean held to the style clip's (default 0);\n"
     "    --foot-weight: its planted-foot loss, feet still where\n"
     "    f_delta(H) says they touch (default 0); --timing-weight: L_ctt's\n"
@@ -165,6 +167,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--timing-bounce-weight" && has_value) transfer_weights.timing_bounce = std::stod(args[++i]);
     else if (a == "--timing-bounce-moving-only") transfer_weights.timing_bounce_moving_only = true;
     else if (a == "--timing-sway-weight" && has_value) transfer_weights.timing_sway = std::stod(args[++i]);
+    else if (a == "--timing-owns-rhythm") transfer_weights.timing_owns_rhythm = true;
     else if (a == "--stride-speed-weight" && has_value) transfer_weights.stride_speed = std::stod(args[++i]);
     else if (a == "--foot-weight" && has_value) transfer_weights.foot = std::stod(args[++i]);
     else if (a == "--timing-weight" && has_value) transfer_weights.timing = std::stod(args[++i]);

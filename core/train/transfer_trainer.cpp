@@ -48,6 +48,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["timing_bounce_weight"] = weights_.timing_bounce;
     j["timing_bounce_moving_only"] = weights_.timing_bounce_moving_only;
     j["timing_sway_weight"] = weights_.timing_sway;
+    j["timing_owns_rhythm"] = weights_.timing_owns_rhythm;
     j["stride_speed_weight"] = weights_.stride_speed;
     j["foot_weight"] = weights_.foot;
     j["timing_weight"] = weights_.timing;
@@ -114,7 +115,9 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       // Posture is the latent's to carry: decoded from a fixed H, this loss cannot buy posture
       // by changing the hip velocity (the manifold poses a run from running speed), which would
       // fight the path and timing losses; measured at 150 steps, H's error grew 35% without this.
-      const torch::Tensor posed = frozen_->manifold()->decode(posture_hip(out.hip), out.latent);
+      const torch::Tensor posed_hip =
+          weights_.timing_owns_rhythm && timing_from_style ? out.hip.detach() : posture_hip(out.hip);
+      const torch::Tensor posed = frozen_->manifold()->decode(posed_hip, out.latent);
       const torch::Tensor posed_statistics = measure.statistics(posed);
       const torch::Tensor target_statistics = measure.statistics(target.features).detach();
       const torch::Tensor posture =

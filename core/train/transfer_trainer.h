@@ -53,6 +53,10 @@ struct TransferLossWeights {
   // (pairs_that_both_move): where one stands, the style clip's bounce marks steps the content's
   // path cannot take, or none where it must.
   bool timing_bounce_moving_only = false;
+  // On those steps the posture loss does not reach H (decoded from it detached): the hip's
+  // bounce, sway and twist there keep the timing clip's steps, which the posture of a content
+  // that stands (a wave, in the style) would flatten.
+  bool timing_owns_rhythm = false;
   // > 0: on those steps, the fast part of H's sideways and yaw-rate channels (the stride's sway
   // and twist, what slow_part leaves) is held to that clip's with this weight, on the same pairs
   // as the bounce. With sway_from_style the posture loss moves them too, and on a content that

@@ -201,6 +201,45 @@ TEST(Training, TransferNetAddsEachOptionalTermAtItsWeight) {
   EXPECT_NEAR(named(sway_steps[0].second, "posture"), named(plain[0].second, "posture"), 1e-6);
 }
 
+// Each of the first two steps' gradient on the network's parameters, flattened into one tensor.
+std::vector<torch::Tensor> step_gradients(const TinyTransferSetup& t, const TransferLossWeights& weights) {
+  torch::manual_seed(7);
+  auto trainer = make_transfer_net_trainer(t.options, t.frozen, weights);
+  std::mt19937 rng(3);
+  std::vector<torch::Tensor> out;
+  for (int i = 0; i < 2; ++i) {  // The first takes the content's timing, the second the style's.
+    for (torch::Tensor& p : trainer->parameters()) p.mutable_grad() = torch::Tensor();
+    trainer->loss(*t.data, rng, 8, 0.0).first.backward();
+    std::vector<torch::Tensor> flat;
+    for (const torch::Tensor& p : trainer->parameters()) {
+      if (p.grad().defined()) flat.push_back(p.grad().flatten().clone());
+    }
+    out.push_back(torch::cat(flat));
+  }
+  return out;
+}
+
+// With the timing clip's rhythm its own, the posture loss reaches H only on the steps whose
+// timing is the content's: there the gradient is the same as without the option, and where the
+// timing is the style clip's it is that of a posture loss decoded from a detached H.
+TEST(Training, TransferNetPostureLeavesTheTimingClipsRhythmToIt) {
+  const TinyTransferSetup t = tiny_transfer_setup("motionstyle_transfer_rhythm");
+  TransferLossWeights reaching;
+  reaching.posture = 4.0;
+  reaching.bounce_from_style = true;
+  reaching.sway_from_style = true;
+  TransferLossWeights owned = reaching;
+  owned.timing_owns_rhythm = true;
+  TransferLossWeights detached;  // The posture loss through a detached H on every step.
+  detached.posture = 4.0;
+  const auto a = step_gradients(t, reaching), b = step_gradients(t, owned), c = step_gradients(t, detached);
+  ASSERT_EQ(a[0].numel(), b[0].numel());
+  EXPECT_TRUE(torch::allclose(a[0], b[0], 1e-5, 1e-7));
+  EXPECT_GT((a[1] - b[1]).abs().max().item<double>(), 1e-6);
+  // There L_tj holds only the path, whatever the flags: the gradient is the detached run's.
+  EXPECT_TRUE(torch::allclose(b[1], c[1], 1e-5, 1e-7));
+}
+
 TEST(Training, TransferNetLossFallsAgainstFrozenModels) {
   const TinyTransferSetup t = tiny_transfer_setup("motionstyle_transfer");
   const TrainingSet& data = *t.data;
