@@ -38,7 +38,9 @@ TEST(Evaluation, TheContactRowWithoutImpossiblePairsCountsEveryOtherPair) {
   ASSERT_TRUE(all && feasible && impossible);
   EXPECT_EQ(all->samples, 12);
   EXPECT_EQ(feasible->samples + impossible->samples, all->samples);
+  // Both parts non-empty, or a row that counted every pair (or none) would pass the sum.
   ASSERT_GT(feasible->samples, 0);
+  ASSERT_GT(impossible->samples, 0);
   // XZ is a mean over outputs: the contact row's is its two parts' weighted mean (the impossible
   // pairs' row restyles the same requests a second time, in other batches).
   const double weighted_xz = (feasible->xz_cm * feasible->samples + impossible->xz_cm * impossible->samples) / all->samples;
