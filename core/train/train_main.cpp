@@ -35,7 +35,7 @@ const char* kUsage =
     "                         [--timing-weight F] [--timing-cross-entropy] [--init FILE]\n"
     "                         [--checkpoint-every N] [--log-every N] [--autocast-bf16]\n"
     "                         [--style-to-output] [--trajectory-smoothing N]\n"
-    "                         [--stats-from DIR] [--style-balance F]\n"
+    "                         [--stats-from DIR] [--style-balance F] [--paired-style P]\n"
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content, or several of them comma-separated (a style name an\n"
     "    earlier one has too becomes NAME-d1 for dataset 1, NAME-MANIFEST else). Writes the\n"
@@ -53,7 +53,9 @@ const char* kUsage =
     "    posture statistic in units of its spread between performances of one content and style\n"
     "    (a Gaussian log-likelihood), instead of the mean absolute difference in cm;\n"
     "    --posture-spread-weight: in that mean absolute difference, the spreads' differences\n"
-    "    count this many times the means' (default 1);\n"
+    "    count this many times the means' (default 1); --paired-style P: that share of the\n"
+    "    pairs takes its style clip from a style the content was taken in, so that the loss has\n"
+    "    a target (default 0: style clips drawn like contents);\n"
     "    --bounce-from-style: the hip's vertical velocity is the style's (the posture loss\n"
     "    reaches it; H is held to the content's h on the ground channels only);\n"
     "    --sway-from-style: so are its sideways and yaw-rate velocity's fast parts (the posture\n"
@@ -172,6 +174,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--spread-weight" && has_value) spread_weight = std::stod(args[++i]);
     else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
     else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
+    else if (a == "--paired-style" && has_value) transfer_weights.paired_style = std::stod(args[++i]);
     else if (a == "--posture-gaussian") transfer_weights.posture_gaussian = true;
     else if (a == "--posture-spread-weight" && has_value) transfer_weights.posture_spread = std::stod(args[++i]);
     else if (a == "--bounce-from-style") transfer_weights.bounce_from_style = true;

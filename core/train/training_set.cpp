@@ -72,6 +72,14 @@ TrainingSet::TrainingSet(FeatureCache cache, int window, const PinnedStatistics*
     PairWindows& pair = (train ? train_pairs_ : validation_pairs_)[clip.content * cache_.styles.size() + clip.style];
     append_clip(index, clip.frames, window_, pair.clips, pair.offsets);
   }
+  train_styles_.resize(cache_.styles.size());
+  styles_of_content_.resize(cache_.contents.size());
+  for (int clip : train_clips_) {
+    const CachedClip& c = cache_.clips[clip];
+    append_clip(clip, c.frames, window_, train_styles_[c.style].clips, train_styles_[c.style].offsets);
+    std::vector<int>& styles = styles_of_content_[c.content];
+    if (std::find(styles.begin(), styles.end(), c.style) == styles.end()) styles.push_back(c.style);
+  }
   feature_stats_.finalize();
   // The hip velocity is only scaled, never shifted, so that scaling h by a factor (speed
   // control) scales the network input by the same factor.
@@ -133,6 +141,33 @@ WindowBatch TrainingSet::sample(std::mt19937& rng, int batch, Split split,
     const bool mirrored = mirror(rng);
     window_into(clip, start, mirrored, b.features[i].data_ptr<float>(),
                 b.hip[i].data_ptr<float>(), b.contacts[i].data_ptr<float>());
+    b.styles[i] = cache_.clips[clip].style;
+    b.contents[i] = cache_.clips[clip].content;
+    b.mirrored[i] = mirrored;
+  }
+  return b;
+}
+
+WindowBatch TrainingSet::sample_styles_for(std::mt19937& rng, const WindowBatch& content, double paired,
+                                           double mirror_probability) const {
+  const int batch = static_cast<int>(content.contents.size(0));
+  WindowBatch b = make_batch(batch, window_, cache_.feature_dimension);
+  std::bernoulli_distribution mirror(mirror_probability), pair(paired);
+  const bool weighted = !train_weight_offsets_.empty();
+  for (int i = 0; i < batch; ++i) {
+    const std::vector<int>& styles = styles_of_content_[content.contents[i].item<int64_t>()];
+    std::pair<int, int> drawn;
+    if (!styles.empty() && pair(rng)) {
+      const int style = styles[std::uniform_int_distribution<size_t>(0, styles.size() - 1)(rng)];
+      drawn = draw_window(rng, train_styles_[style].clips, train_styles_[style].offsets);
+    } else {
+      drawn = weighted ? draw_weighted_window(rng, train_clips_, train_offsets_, train_weight_offsets_)
+                       : draw_window(rng, train_clips_, train_offsets_);
+    }
+    const auto [clip, start] = drawn;
+    const bool mirrored = mirror(rng);
+    window_into(clip, start, mirrored, b.features[i].data_ptr<float>(), b.hip[i].data_ptr<float>(),
+                b.contacts[i].data_ptr<float>());
     b.styles[i] = cache_.clips[clip].style;
     b.contents[i] = cache_.clips[clip].content;
     b.mirrored[i] = mirrored;

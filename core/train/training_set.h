@@ -61,6 +61,13 @@ class TrainingSet {
   // with probability `mirror_probability`.
   WindowBatch sample(std::mt19937& rng, int batch, Split split, double mirror_probability) const;
 
+  // A style window for each window of `content`: with probability `paired`, of a style drawn
+  // alike among those with a training take of that window's content (so that a real target
+  // of the pair exists: sample_matching finds it), from any of that style's clips; otherwise
+  // drawn as sample() draws. Each is mirrored with probability `mirror_probability`.
+  WindowBatch sample_styles_for(std::mt19937& rng, const WindowBatch& content, double paired,
+                                double mirror_probability) const;
+
   // One window per request, drawn uniformly over the window positions of the split's clips of
   // that (content, style): the real performance of a content in another style, since the data
   // is a grid of contents x styles. Returns the batch and, per request, whether such a clip
@@ -91,6 +98,8 @@ class TrainingSet {
     std::vector<long> offsets;
   };
   std::vector<PairWindows> train_pairs_, validation_pairs_;
+  std::vector<PairWindows> train_styles_;          // Per style: its training clips.
+  std::vector<std::vector<int>> styles_of_content_;  // Per content: the styles it was taken in (training).
 };
 
 }  // namespace motionstyle

@@ -53,13 +53,16 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["foot_weight"] = weights_.foot;
     j["timing_weight"] = weights_.timing;
     j["timing_cross_entropy"] = weights_.timing_cross_entropy;
+    j["paired_style"] = weights_.paired_style;
     return j.dump();
   }
 
   std::pair<torch::Tensor, Losses> loss(const TrainingSet& data, std::mt19937& rng, int batch,
                                         double) override {
     const WindowBatch content_batch = data.sample(rng, batch, Split::kTrain, 0.5);
-    const WindowBatch style_batch = data.sample(rng, batch, Split::kTrain, 0.5);
+    const WindowBatch style_batch = weights_.paired_style > 0
+                                        ? data.sample_styles_for(rng, content_batch, weights_.paired_style, 0.5)
+                                        : data.sample(rng, batch, Split::kTrain, 0.5);
     const Motion c{content_batch.features, content_batch.hip, {}};
     const Motion s{style_batch.features, style_batch.hip, {}};
     // z_ct comes alternately from the style and the content clip (the paper's §3.3).

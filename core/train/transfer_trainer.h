@@ -25,6 +25,10 @@ struct TransferLossWeights {
   // style s2) against a real window of c performed in s2 (the data is a grid of contents x
   // styles), compared by posture statistics (core/train/posture_loss.h).
   double posture = 0.0;
+  // The share of pairs whose style clip is of a style the content was taken in, so that the
+  // posture loss has a target: on two capture sets, most pairs of one set's content and the
+  // other's style have none (dataset 2's waves were never taken in dataset 1's styles).
+  double paired_style = 0.0;
   // The posture loss is the squared difference of each statistic in units of its spread between
   // performances of one content and style (within_group_spread; a Gaussian's log-likelihood, as
   // a classifier of style would weigh it), not the mean absolute difference in cm. L1 pushes every
