@@ -3,8 +3,14 @@
 # The contract and the revision, embedded (server/build_info.h); re-generated when openapi.yaml
 # changes. The revision is the one at configure time.
 file(READ ${PROJECT_SOURCE_DIR}/openapi.yaml MOTIONSTYLE_OPENAPI_TEXT)
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
-                OUTPUT_VARIABLE MOTIONSTYLE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+# A tree without .git (the container build's context) is told it: -DMOTIONSTYLE_REVISION=...
+set(MOTIONSTYLE_REVISION "" CACHE STRING "The revision /version reports, where git cannot say")
+if(MOTIONSTYLE_REVISION)
+  set(MOTIONSTYLE_GIT_REVISION ${MOTIONSTYLE_REVISION})
+else()
+  execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
+                  OUTPUT_VARIABLE MOTIONSTYLE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
 if(NOT MOTIONSTYLE_GIT_REVISION)
   set(MOTIONSTYLE_GIT_REVISION unknown)
 endif()
@@ -22,6 +28,7 @@ add_library(motionstyle_server
   http_server.cpp
   json_fields.cpp
   motion_codec.cpp
+  process_memory.cpp
   prometheus.cpp
   request_headers.cpp
   request_parsing.cpp

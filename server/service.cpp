@@ -14,6 +14,7 @@
 #include "server/build_info.h"
 #include "server/json_fields.h"
 #include "server/motion_codec.h"
+#include "server/process_memory.h"
 #include "server/request_headers.h"
 #include "server/request_parsing.h"
 
@@ -112,6 +113,7 @@ Service::Service(std::shared_ptr<const Stylizer> stylizer, const BatcherOptions&
         metrics_.record_compute(seconds);
       }) {
   metrics_.set_queue_depth([this] { return batcher_.queue_depth(); });
+  export_process_memory();
   add_routes();
 }
 
@@ -276,6 +278,20 @@ HttpResponse Service::refuse(const HttpRequest& request, const HttpParseError& e
   options_.cors.add_response_headers(request, response);
   record(route ? route->endpoint : "http", id, request, response.status, start, error.message);
   return response;
+}
+
+void Service::export_process_memory() {
+  metrics_.add_sample("motionstyle_process_resident_bytes", "gauge", "Resident memory of the server process.",
+                      [] { return read_process_memory().resident_bytes; });
+  metrics_.add_sample("motionstyle_heap_in_use_bytes", "gauge",
+                      "Bytes malloc has handed out and not had back (models, buffers, requests).",
+                      [] { return read_process_memory().heap_in_use_bytes; });
+  metrics_.add_sample("motionstyle_heap_mapped_bytes", "gauge",
+                      "Of those, the large blocks malloc maps on their own.",
+                      [] { return read_process_memory().heap_mapped_bytes; });
+  metrics_.add_sample("motionstyle_heap_free_bytes", "gauge",
+                      "Bytes freed but kept in malloc's arenas for reuse (resident until trimmed).",
+                      [] { return read_process_memory().heap_free_bytes; });
 }
 
 void Service::export_http_stats(std::shared_ptr<const HttpServerStats> stats) {

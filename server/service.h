@@ -57,6 +57,8 @@ class Service {
   void drain() { batcher_.stop(); }
 
  private:
+  // Resident size and malloc's heap in GET /metrics (server/process_memory.h).
+  void export_process_memory();
   using RouteHandler = std::function<void(const HttpRequest&, HttpResponse&)>;
   struct Route {
     std::string method, path;

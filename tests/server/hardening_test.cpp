@@ -220,6 +220,29 @@ TEST(HardeningBudget, BodiesPastTheInflightBudgetGet503UntilTheBodiesBeforeThemA
   EXPECT_EQ(server.stop(), 0);
 }
 
+// GET /metrics says where the memory is: resident size, and malloc's heap holding at least the
+// models' weights (their checkpoint files' size, near enough).
+TEST(Hardening, MetricsShowTheResidentSizeAndTheHeap) {
+  ServerProcess& server = hardened_server();
+  const std::string metrics = metrics_text(server);
+  const double resident = sample(metrics, "motionstyle_process_resident_bytes");
+  const double in_use = sample(metrics, "motionstyle_heap_in_use_bytes");
+  const double mapped = sample(metrics, "motionstyle_heap_mapped_bytes");
+  const double free_kept = sample(metrics, "motionstyle_heap_free_bytes");
+  double weights = 0;
+  for (const char* model : {"transfer_net", "manifold", "contact_net", "style_classifier"}) {
+    std::ifstream file(source_path(std::string("models/default/") + model + ".ckpt"), std::ios::ate | std::ios::binary);
+    weights += static_cast<double>(file.tellg());
+  }
+  EXPECT_NEAR(resident, resident_kb(server.pid()) * 1024.0, 64e6);
+  EXPECT_GT(in_use, 0.5 * weights);
+  EXPECT_LT(in_use, resident);
+  EXPECT_GE(mapped, 0);
+  EXPECT_LE(mapped, in_use);
+  EXPECT_GE(free_kept, 0);
+  EXPECT_NE(metrics.find("# TYPE motionstyle_heap_free_bytes gauge"), std::string::npos);
+}
+
 TEST(Hardening, AChunkedBodyPastTheLimitGets413AtOnceWithBoundedMemory) {
   ServerProcess& server = hardened_server();
   const long rss_before = resident_kb(server.pid());
