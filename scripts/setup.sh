@@ -10,8 +10,10 @@ packages=(
   cmake g++ make pkg-config xz-utils
   libtorch-dev libopenblas0-pthread
   libcpp-httplib-dev nlohmann-json3-dev libspdlog-dev libtinygltf-dev
-  googletest libgtest-dev libgmock-dev libbenchmark-dev
 )
+# The test and benchmark libraries; MOTIONSTYLE_TEST_TOOLS=0 (the container build, configured
+# without tests and benchmarks) leaves them out.
+[ "${MOTIONSTYLE_TEST_TOOLS:-1}" = 0 ] || packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev)
 # Node.js and npm for the page (web/): Debian's, unless the machine has them already (some come
 # with a Node.js of their own, which carries npm and conflicts with Debian's npm package).
 command -v node >/dev/null || packages+=(nodejs)
@@ -39,7 +41,9 @@ build_type=${MOTIONSTYLE_BUILD_TYPE:-Release}
 # MOTIONSTYLE_CMAKE_ARGS: extra configure options (the container image builds without tests).
 # shellcheck disable=SC2086
 cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" ${MOTIONSTYLE_CMAKE_ARGS:-} >/dev/null
-cmake --build build -j"${MOTIONSTYLE_JOBS:-2}"
+# MOTIONSTYLE_TARGETS: what to build (default all; the container image builds the server and the client).
+# shellcheck disable=SC2086
+cmake --build build -j"${MOTIONSTYLE_JOBS:-2}" ${MOTIONSTYLE_TARGETS:+--target $MOTIONSTYLE_TARGETS}
 
 # The page served at GET / (web/, three.js pinned in web/package-lock.json), and the tools of
 # the browser and contract tests (playwright-core, @redocly/cli). Installed again only when the

@@ -38,12 +38,22 @@ void raise_open_file_limit() {
   }
 }
 
+// A stop asked for before the server was ready: nothing was accepted for work, so nothing is lost.
+int stopped_before_ready() {
+  spdlog::info("\"message\":\"stopped before ready\"");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace motionstyle;
   using namespace motionstyle::server;
   StartupTimeline startup;
+  // First of all: as PID 1 in a container a signal without a handler is ignored, so a stop
+  // while the models load would wait for the runtime's kill (exit 137).
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, on_signal);
   // glibc gives each thread that allocates an arena of its own (up to 8 per core); with one
   // thread per connection that is memory that grows with the number of connections seen.
   mallopt(M_ARENA_MAX, 2);
@@ -67,6 +77,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   startup.mark("models");
+  if (stop_requested) return stopped_before_ready();
   raise_open_file_limit();
   ServiceOptions service_options = c.service;
   if (auto site = StaticSite::Load(c.web_dir); site.ok()) {
@@ -86,8 +97,6 @@ int main(int argc, char** argv) {
     std::cerr << "motionstyle-server: cannot listen on " << c.host << ":" << c.port << ": " << std::strerror(errno) << "\n";
     return 1;
   }
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGINT, on_signal);
   // Connections are accepted (and queue in the kernel's backlog) from here on, while warming up.
   std::thread server([&] { http->run(); });
   startup.mark("listen");
@@ -107,6 +116,7 @@ int main(int argc, char** argv) {
             << nn::precision_name(stylizer.value()->options().precision) << ")" << std::endl;
   spdlog::info("\"message\":\"ready\",\"port\":{},\"precision\":\"{}\",\"startup\":{}", port,
                nn::precision_name(stylizer.value()->options().precision), startup.json());
+  // A stop during the warm-up falls straight through to the drain.
   while (!stop_requested) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   // Drain: no new connections; every request whose bytes have arrived is answered.
   service.set_ready(false);

@@ -1,12 +1,13 @@
 # motionstyle-server replicas. Each pod is sized for two cores: two inference workers with one
-# intra-op thread each (docs/design.md §3.6), about 260 MB resident with the bundled model.
+# intra-op thread each (docs/design.md §3.6). The replica count is the HorizontalPodAutoscaler's
+# (hpa.yaml): a count here would reset it on every apply. The image is the one docker/check.sh
+# builds, pushed to your registry: kustomization.yaml names it (README "Deployment").
 apiVersion: apps/v1
 kind: Deployment
 metadata:
   name: motionstyle
   labels: {app: motionstyle}
 spec:
-  replicas: 2
   selector:
     matchLabels: {app: motionstyle}
   strategy:
@@ -24,6 +25,7 @@ spec:
       containers:
         - name: motionstyle
           image: motionstyle:0.1
+          imagePullPolicy: IfNotPresent
           ports:
             - {name: http, containerPort: 8080}
           env:
@@ -32,13 +34,16 @@ spec:
             - {name: MOTIONSTYLE_MAX_BATCH, value: "16"}
             - {name: MOTIONSTYLE_MAX_QUEUE, value: "64"}
             - {name: MOTIONSTYLE_REQUEST_TIMEOUT_MS, value: "60000"}
-            # Request bodies held at once (MiB): with ~260 MB resident and room for what handlers
-            # build from the bodies, inside the 1Gi limit; past it, 503 with Retry-After.
+            # Request bodies held at once (MiB); past it, 503 with Retry-After. The memory limit is
+            # this budget, plus the server under steady load (about 370 MB resident: models,
+            # workers, allocator; bench/RESULTS.md), plus room for what handlers build from the
+            # bodies: 256 + 370 + ~400 within 1Gi.
             - {name: MOTIONSTYLE_MAX_INFLIGHT_MB, value: "256"}
             # Optional: kubectl create secret generic motionstyle-api-keys --from-literal=keys=KEY1,KEY2
             - name: MOTIONSTYLE_API_KEYS
               valueFrom:
                 secretKeyRef: {name: motionstyle-api-keys, key: keys, optional: true}
+          # Requested: the steady-load resident size with a margin; limited as said above.
           resources:
             requests: {cpu: "2", memory: 512Mi}
             limits: {cpu: "2", memory: 1Gi}

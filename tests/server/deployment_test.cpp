@@ -2,6 +2,7 @@
 // Deployment sets configures it, and the probes and the HEALTHCHECK ask routes it serves.
 #include <gtest/gtest.h>
 #include <stdlib.h>
+#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -37,7 +38,7 @@ TEST(Deployment, TheKubernetesEnvironmentConfiguresTheServerAndItsProbesAreServe
   EXPECT_EQ(std::to_string(m["max_batch"].get<int>()), values["MOTIONSTYLE_MAX_BATCH"]);
 
   const std::string dockerfile = read_text(source_path("docker/Dockerfile"));
-  EXPECT_NE(dockerfile.find("curl -fsS http://127.0.0.1:8080/healthz"), std::string::npos);
+  EXPECT_NE(dockerfile.find("CMD [\"motionstyle-healthcheck\"]"), std::string::npos);
   EXPECT_NE(dockerfile.find("MOTIONSTYLE_PORT=8080"), std::string::npos);
   EXPECT_NE(dockerfile.find("USER motionstyle"), std::string::npos);
   const std::regex probe(R"(path: (/[a-z]+))");
@@ -49,6 +50,30 @@ TEST(Deployment, TheKubernetesEnvironmentConfiguresTheServerAndItsProbesAreServe
   }
   EXPECT_EQ(probes, 3);  // Startup, liveness, readiness.
   EXPECT_NE(yaml.find("path: /readyz"), std::string::npos);
+}
+
+// The image's HEALTHCHECK asks the port the server was told, not 8080.
+TEST(Deployment, TheHealthCheckAsksThePortTheServerListensOn) {
+  ServerProcess server;
+  const std::string script = "bash " + source_path("docker/healthcheck.sh");
+  const auto run_with_port = [&](int port) {
+    return std::system(("MOTIONSTYLE_PORT=" + std::to_string(port) + " " + script + " 2>/dev/null").c_str());
+  };
+  EXPECT_EQ(run_with_port(server.port()), 0);
+  server.stop();
+  EXPECT_NE(run_with_port(server.port()), 0);  // Nothing listens there now.
+}
+
+// The image's PID 1 hands a stop sent while the libraries and models load to the server once it
+// can take it: the server exits 0 instead of being killed.
+TEST(Deployment, TheEntrypointHandsAnEarlyStopToTheServer) {
+  const std::string server_dir = std::string(MOTIONSTYLE_SERVER_BINARY).substr(0, std::string(MOTIONSTYLE_SERVER_BINARY).rfind('/'));
+  const std::string command = "PATH=" + server_dir + ":$PATH bash " + source_path("docker/entrypoint.sh") +
+                              " --port 0 --models " + source_path("models/default") +
+                              " >/dev/null 2>&1 & pid=$!; sleep 0.2; kill -TERM $pid; wait $pid";
+  const int status = std::system(("bash -c '" + command + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 }  // namespace
