@@ -19,6 +19,7 @@ std::string content_type_of(const fs::path& file) {
   if (ext == ".png") return "image/png";
   if (ext == ".bvh" || ext == ".txt" || ext == ".md") return "text/plain; charset=utf-8";
   if (ext == ".yaml") return "application/yaml";
+  if (ext == ".wasm") return "application/wasm";  // The page's Draco decoder.
   return "application/octet-stream";
 }
 

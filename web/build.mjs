@@ -12,8 +12,16 @@ rmSync(dist, { recursive: true, force: true });
 mkdirSync(join(dist, "vendor", "addons", "controls"), { recursive: true });
 cpSync(join(web, "src"), dist, { recursive: true });
 cpSync(join(three, "build", "three.module.js"), join(dist, "vendor", "three.module.js"));
-cpSync(join(three, "examples", "jsm", "controls", "OrbitControls.js"),
-       join(dist, "vendor", "addons", "controls", "OrbitControls.js"));
+// The addons the page imports, with what they import in turn, and the Draco decoder (WebAssembly).
+for (const addon of ["controls/OrbitControls.js", "loaders/GLTFLoader.js", "loaders/DRACOLoader.js",
+                     "utils/BufferGeometryUtils.js"]) {
+  mkdirSync(dirname(join(dist, "vendor", "addons", addon)), { recursive: true });
+  cpSync(join(three, "examples", "jsm", addon), join(dist, "vendor", "addons", addon));
+}
+mkdirSync(join(dist, "vendor", "draco"));
+for (const f of ["draco_decoder.wasm", "draco_wasm_wrapper.js", "draco_decoder.js"]) {
+  cpSync(join(three, "examples", "jsm", "libs", "draco", f), join(dist, "vendor", "draco", f));
+}
 cpSync(join(three, "LICENSE"), join(dist, "vendor", "three.LICENSE.txt"));
 
 // The sample clips (data/samples, with their licence notice) offered by the page.

@@ -1,12 +1,15 @@
-// The page: pick or drop a clip and a style, set the factors, run /transfer, then watch input
-// and output side by side with their contacts and hip velocity, and the quality figures of
-// POST /metrics. Everything goes through the public API of the server that serves the page.
+// The page: pick or drop a clip (BVH, GLB or glTF, of any rig) and a style, set the factors, run
+// /transfer, then watch input and output side by side with their contacts and hip velocity, and
+// the quality figures of POST /metrics. Everything goes through the public API of the server
+// that serves the page.
 import { parseBvh } from "./bvh.js";
+import { fromBase64, loadGltf, restyledAnimation, toBase64 } from "./gltf.js";
 import { Player } from "./player.js";
 import { drawTimeline } from "./timeline.js";
 
 const $ = (id) => document.getElementById(id);
-const state = { content: null, contentName: "", style: null, styleName: "", result: null, tracks: {} };
+// content and style: the request's motion objects ({bvh} or {gltf}); shown: the content as drawn.
+const state = { content: null, contentName: "", shown: null, style: null, result: null, tracks: {} };
 const player = new Player($("scene"));
 
 // An answer's JSON, or an Error with the server's own message ("422 unusable_motion: ...").
@@ -53,18 +56,34 @@ player.onFrame = (frame) => {
   redrawTimeline(frame);
 };
 
-async function setContent(text, name) {
+const isGltf = (name) => /\.(glb|gltf)$/i.test(name);
+
+// A dropped or picked file as the API's motion object: BVH text, or a glTF file in base64.
+async function motionOf(file) {
+  return isGltf(file.name) ? { gltf: toBase64(await file.arrayBuffer()) } : { bvh: await file.text() };
+}
+
+// The motion as the player draws it: a parsed BVH, or a loaded glTF (its `animation`: the index shown).
+function drawable(motion, animation = -1) {
+  return motion.gltf ? loadGltf(fromBase64(motion.gltf), animation) : parseBvh(motion.bvh);
+}
+
+async function setContent(motion, name) {
   showError(null);
-  const clip = parseBvh(text);
-  state.content = text;
+  document.body.dataset.content = "loading";
+  const clip = await drawable(motion);
+  state.content = motion;
   state.contentName = name;
+  state.shown = clip;
   state.result = null;
   $("download").disabled = true;
-  $("content-name").textContent = `${name}: ${clip.frames.length} frames at ${Math.round(1 / clip.frameTime)} fps`;
+  const mesh = clip.gltf ? (clip.meshLeftOut ? ", its mesh not decoded (bones shown)" : "") : "";
+  $("content-name").textContent = `${name}: ${clip.frames.length} frames at ${Math.round(1 / clip.frameTime)} fps${mesh}`;
   state.tracks = {};
   player.setClips(clip, null);
+  document.body.dataset.content = "shown";
   try {
-    state.tracks.input = track(clip, await post("/metrics", { motion: { bvh: text } }));
+    state.tracks.input = track(clip, await post("/metrics", { motion }));
     redrawTimeline(player.frame);
   } catch (e) {
     showError(e);
@@ -79,7 +98,7 @@ function factors() {
 // The style asked for: the chosen name or dropped clip, or, with "mix with" set, a mix of it
 // and a second named style at the slider's weight (the first takes the rest).
 function styleRequest() {
-  const first = state.style ? { bvh: state.style } : { name: $("style-name").value };
+  const first = state.style ? { ...state.style } : { name: $("style-name").value };
   const second = $("mix-name").value;
   if (!second) return first;
   const weight = Number($("mix-weight").value);
@@ -89,7 +108,7 @@ function styleRequest() {
 // The request the Run button sends (also what a test sends to compare the download with).
 export function transferRequest() {
   return {
-    content: { bvh: state.content },
+    content: state.content,
     style: styleRequest(),
     factors: factors(),
     speed_scale: Number($("speed-scale").value),
@@ -104,9 +123,16 @@ async function run() {
   try {
     const started = performance.now();
     const answer = await post("/transfer", transferRequest());
-    const output = parseBvh(answer.motion.bvh);
-    const input = parseBvh(state.content);
-    state.result = answer.motion.bvh;
+    let output = await drawable(answer.motion);
+    let input = state.shown;
+    if (output.gltf) {
+      // Both show the animation the server restyled (the file's others are as they were).
+      const restyled = restyledAnimation(input, output);
+      if (restyled !== output.animation) output = await drawable(answer.motion, restyled);
+      if (restyled !== input.animation) input = await drawable(state.content, restyled);
+      state.shown = input;
+    }
+    state.result = answer.motion;
     player.setClips(input, output);
     player.playing = true;
     $("play").textContent = "Pause";
@@ -114,8 +140,8 @@ async function run() {
     $("status").textContent = `done in ${Math.round(performance.now() - started)} ms: ${answer.frames} frames`;
     const sameLength = output.frames.length === input.frames.length;
     const metrics = await post("/metrics", {
-      motion: { bvh: answer.motion.bvh },
-      ...(sameLength ? { reference: { bvh: state.content } } : {}),
+      motion: answer.motion,
+      ...(sameLength ? { reference: state.content } : {}),
       ...(!state.style && !$("mix-name").value ? { style: $("style-name").value } : {}),
     });
     state.tracks.output = track(output, metrics);
@@ -152,14 +178,18 @@ function showFigures(m) {
 function download() {
   if (!state.result) return;
   const a = document.createElement("a");
-  a.href = URL.createObjectURL(new Blob([state.result], { type: "text/plain" }));
-  a.download = `${state.contentName.replace(/\.bvh$/i, "")}_styled.bvh`;
+  const stem = state.contentName.replace(/\.(bvh|glb|gltf)$/i, "");
+  const ending = (state.contentName.match(/\.(glb|gltf)$/i) || [".bvh"])[0].toLowerCase();
+  const data = state.result.gltf ? fromBase64(state.result.gltf) : state.result.bvh;
+  const type = ending === ".glb" ? "model/gltf-binary" : ending === ".gltf" ? "model/gltf+json" : "text/plain";
+  a.href = URL.createObjectURL(new Blob([data], { type }));
+  a.download = `${stem}_styled${ending}`;
   a.click();
   setTimeout(() => URL.revokeObjectURL(a.href), 10000);
 }
 
-function readDropped(zone, input, onText) {
-  const take = async (file) => { if (file) onText(await file.text(), file.name); };
+function readDropped(zone, input, onFile) {
+  const take = async (file) => { if (file) onFile(await motionOf(file), file.name); };
   input.addEventListener("change", () => take(input.files[0]));
   zone.addEventListener("dragover", (e) => { e.preventDefault(); zone.classList.add("over"); });
   zone.addEventListener("dragleave", () => zone.classList.remove("over"));
@@ -189,9 +219,12 @@ async function start() {
     $("play").textContent = "Play";
     player.seek(Number($("scrub").value));
   });
-  readDropped($("content-drop"), $("content-file"), (text, name) => setContent(text, name).catch(showError));
-  readDropped($("style-drop"), $("style-file"), (text, name) => {
-    state.style = text;
+  readDropped($("content-drop"), $("content-file"), (motion, name) => setContent(motion, name).catch((e) => {
+    showError(e);
+    document.body.dataset.content = "error";
+  }));
+  readDropped($("style-drop"), $("style-file"), (motion, name) => {
+    state.style = motion;
     $("style-clip-name").textContent = `style from ${name} (choose a name to go back)`;
   });
   $("mix-name").addEventListener("change", () => ($("mix-weight").disabled = !$("mix-name").value));
@@ -203,7 +236,7 @@ async function start() {
   $("sample").addEventListener("change", async () => {
     const name = $("sample").value;
     const text = await (await fetch(`samples/${name}.bvh`)).text();
-    await setContent(text, `${name}.bvh`);
+    await setContent({ bvh: text }, `${name}.bvh`);
   });
   $("api-key").addEventListener("change", () => loadStyles().catch(showError));
   try {

@@ -1,10 +1,14 @@
 // The 3D player: input and output side by side on a floor, orbit with the mouse, play/pause,
-// scrub and loop. Clips are drawn as bones (lines) and joints (points).
+// scrub and loop. BVH clips are drawn as bones (lines) and joints (points); glTF clips with their
+// skinned mesh where they have one (gltf.js). Each character is shown at a person's height
+// whatever its units, seen from three-quarters in front, large in the view.
 import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import { framePositions } from "./bvh.js";
+import { GltfFigure } from "./gltf.js";
 
-const SIDE_BY_SIDE_CM = 160;  // Between the two characters.
+const SIDE_BY_SIDE_CM = 120;  // Between the two characters.
+const HEIGHT_CM = 170;
 
 class Figure {
   constructor(scene, clip, color, shiftX) {
@@ -18,6 +22,11 @@ class Figure {
                      first[1].some((v, i) => Math.abs(v - last[1][i]) > 1e-3);
     this.bones = clip.joints.map((j, i) => [j.parent, i]).filter(([p]) => p >= 0 && !(anchored && p === 0));
     this.body = anchored ? 1 : 0;
+    // Shown at a person's height, feet on the floor (CMU's units are 5.6 cm, Mixamo's often m).
+    const ys = first.filter((_, i) => !(anchored && i === 0)).map((q) => q[1]);
+    const height = Math.max(...ys) - Math.min(...ys);
+    this.scale = height > 1e-6 ? HEIGHT_CM / height : 1;
+    this.floor = Math.min(...ys);
     this.lineGeometry = new THREE.BufferGeometry();
     this.lineGeometry.setAttribute("position", new THREE.Float32BufferAttribute(new Float32Array(this.bones.length * 6), 3));
     this.pointGeometry = new THREE.BufferGeometry();
@@ -33,7 +42,8 @@ class Figure {
   show(frame) {
     const p = framePositions(this.clip, Math.min(frame, this.clip.frames.length - 1));
     // Both start above the same spot, side by side; each keeps its own path from there.
-    const place = (q) => [q[0] - this.origin[0] + this.shiftX, q[1], q[2] - this.origin[2]];
+    const s = this.scale;
+    const place = (q) => [(q[0] - this.origin[0]) * s + this.shiftX, (q[1] - this.floor) * s, (q[2] - this.origin[2]) * s];
     const body = place(p[this.body]);
     const line = this.lineGeometry.attributes.position;
     this.bones.forEach(([a, b], k) => {
@@ -66,6 +76,11 @@ export class Player {
     this.controls.update();
     const grid = new THREE.GridHelper(1200, 24, 0x90a4ae, 0xcfd8dc);
     this.scene.add(grid);
+    // For the meshes of glTF characters.
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8d99ae, 2.0));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+    sun.position.set(200, 400, 300);
+    this.scene.add(sun);
     this.figures = [];
     this.playing = true;
     this.loop = true;
@@ -81,14 +96,18 @@ export class Player {
     requestAnimationFrame(tick);
   }
 
-  // Shows `input` alone, or `input` and `output` side by side.
+  // Shows `input` alone, or `input` and `output` side by side: each a parsed BVH (bvh.js) or a
+  // loaded glTF (gltf.js's loadGltf).
   setClips(input, output) {
     for (const f of this.figures) f.dispose(this.scene);
-    this.figures = [new Figure(this.scene, input, 0x455a64, output ? -SIDE_BY_SIDE_CM / 2 : 0)];
-    if (output) this.figures.push(new Figure(this.scene, output, 0xd84315, SIDE_BY_SIDE_CM / 2));
+    const figure = (clip, color, x) => (clip.gltf ? new GltfFigure(this.scene, clip, color, x)
+                                                  : new Figure(this.scene, clip, color, x));
+    this.figures = [figure(input, 0x455a64, output ? -SIDE_BY_SIDE_CM / 2 : 0)];
+    if (output) this.figures.push(figure(output, 0xd84315, SIDE_BY_SIDE_CM / 2));
     this.time = 0;
+    // Three-quarters in front, near enough that the two fill most of the view's height.
     this.controls.target.set(0, 90, 0);
-    this.camera.position.set(0, 160, 400);
+    this.camera.position.set(output ? 160 : 120, 140, output ? 250 : 200);
     this.showTime();
   }
 

@@ -109,6 +109,74 @@ test("a mix of two styles is asked for and answered", async () => {
   await page.close();
 });
 
+// The rigs users bring, dropped onto the page as a file manager drops them: real CMU capture
+// (BVH, CMU units and rest pose), an animation-only Mixamo node tree (as Babylon.js writes it),
+// a Mixamo character whose mesh is declared Draco-compressed (as three.js's Xbot; its bytes are
+// no real Draco stream, so the page shows its bones), and Blender's skinned character.
+const droppedRigs = [
+  { file: "tests/data/cmu/131_01.bvh", mesh: false },
+  { file: "tests/data/gltf_rigs/walk_node_tree.glb", mesh: false },
+  { file: "tests/data/gltf_rigs/walk_wave_draco.glb", mesh: false, expectErrors: /DRACOLoader/ },
+  { file: "tests/data/blender/walk.glb", mesh: true },
+  // Extra files of other rigs, tried where they are (not committed: their licences are unclear),
+  // e.g. MOTIONSTYLE_PAGE_RIGS=/tmp/xbot.glb:mesh (three.js's Xbot, real Draco).
+  ...(process.env.MOTIONSTYLE_PAGE_RIGS || "").split(",").filter(Boolean).map((entry) => {
+    const [file, mesh] = entry.split(":");
+    return { file, mesh: mesh === "mesh" };
+  }),
+];
+
+for (const rig of droppedRigs) {
+  test(`dropping ${rig.file} restyles it and shows it on its own rig`, async () => {
+    const page = await browser.newPage({ acceptDownloads: true, viewport: { width: 1320, height: 900 } });
+    const errors = [];
+    page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+    page.on("pageerror", (e) => errors.push(String(e)));
+    await page.goto(`${open.url}/`);
+    await page.waitForSelector("body[data-loaded=yes]");
+    await page.waitForFunction(() => document.getElementById("content-name").textContent.includes("frames"));
+    const name = rig.file.split("/").pop();
+    const bytes = readFileSync(rig.file.startsWith("/") ? rig.file : join(root, rig.file)).toString("base64");
+    const dataTransfer = await page.evaluateHandle(({ bytes, name }) => {
+      const data = Uint8Array.from(atob(bytes), (c) => c.charCodeAt(0));
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([data], name));
+      return transfer;
+    }, { bytes, name });
+    await page.dispatchEvent("#content-drop", "drop", { dataTransfer });
+    await page.waitForFunction((name) => document.getElementById("content-name").textContent.startsWith(`${name}:`) ||
+                                         document.body.dataset.content === "error", name, { timeout: 30000 });
+    assert.equal(await page.getAttribute("body", "data-content"), "shown", await page.textContent("#error"));
+    assert.match(await page.textContent("#content-name"), new RegExp(`^${name.replace(".", "\\.")}: \\d+ frames`));
+    await page.selectOption("#style-name", "elderly");
+    await page.click("#run");
+    await page.waitForSelector("body[data-result]", { timeout: 90000 });
+    assert.equal(await page.getAttribute("body", "data-result"), "ready", await page.textContent("#error"));
+    assert.match(await page.textContent("#figures"), /contact precision/);
+    // Two characters on their own rig: the mesh where the file has one (and decodes), else bones.
+    const shown = await page.evaluate(() => window.motionstyle.player.figures.map((f) => ({
+      gltf: Boolean(f.gltf), mesh: Boolean(f.hasMesh), lines: f.lines.visible })));
+    assert.equal(shown.length, 2);
+    for (const f of shown) {
+      assert.equal(f.gltf, !name.endsWith(".bvh"));
+      assert.equal(f.mesh, rig.mesh);
+      assert.equal(f.lines, !rig.mesh);
+    }
+    if (process.env.MOTIONSTYLE_PAGE_SHOTS) {  // A folder: a picture of each rig's page, to look at.
+      await page.waitForTimeout(800);
+      await page.screenshot({ path: join(process.env.MOTIONSTYLE_PAGE_SHOTS, `${name}.png`) });
+    }
+    // The download is the API's answer in the file's own kind: a GLB for a GLB.
+    const [download] = await Promise.all([page.waitForEvent("download"), page.click("#download")]);
+    assert.equal(download.suggestedFilename(), name.replace(/\.(bvh|glb)$/, "_styled.$1"));
+    const downloaded = readFileSync(await download.path());
+    assert.equal(downloaded.subarray(0, 4).toString(), name.endsWith(".glb") ? "glTF" : "HIER");
+    // The decoder's own complaint about the fixture's stand-in bytes is expected; nothing else.
+    assert.deepEqual(errors.filter((e) => !(rig.expectErrors && rig.expectErrors.test(e))), []);
+    await page.close();
+  });
+}
+
 test("the player draws the two characters and they move", async () => {
   const { page } = await pageWithResult();
   // Pixels of the WebGL canvas (it keeps its drawing buffer), read through a 2D canvas and
