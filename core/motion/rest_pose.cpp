@@ -163,7 +163,12 @@ Result<RestPoseRetarget> rest_pose_retarget(const Skeleton& skeleton, const Join
   const auto& names_list = feature_joint_names();
   for (size_t s = 0; s < slots; ++s) {
     if (names_list[s] == "Hips") continue;
-    if (length(rest_aim[s]) > 0) {
+    // The collars rest as the capture's do on every rig we know, but their joints sit elsewhere
+    // (CMU's on the neck, its collar bone rising 26 degrees to the shoulder): matched by
+    // direction, a rig at rest would read as a shrug, and an answer give its shoulders back
+    // level with the neck. They turn with the chest instead.
+    const bool collar = names_list[s].rfind("Shoulder", 0) == 0;
+    if (length(rest_aim[s]) > 0 && !collar) {
       turn[s] = normalized(shortest_arc(rotate(body, model.standing_aim[s]), rest_aim[s]) * body);
     } else {
       // Aims at nothing the model knows: turned as its nearest feature ancestor (listed earlier).

@@ -147,6 +147,19 @@ TEST(OtherRigs, ARealCmuWalkKeepsItsContactsFloorAndPath) {
       return sum / c.poses.frames * 180 / M_PI;
     };
     EXPECT_NEAR(trunk_angle(answer), trunk_angle(in), 8.0);
+    // The shoulders stay above the neck's base as CMU's rest puts them (7.7 cm in these walks):
+    // read by the collar bone's direction, they came back level with it (-0.1 and 0.3 cm); now
+    // 5.4 and 5.8 as elderly.
+    const auto shoulders_above_neck = [&](const ClipAnalysis& c) {
+      const Skeleton& rig = *c.clip.skeleton;
+      const int left = rig.find("LeftShoulder"), right = rig.find("RightShoulder"), neck = rig.find("lowerneck");
+      double sum = 0;
+      for (int f = 0; f < c.poses.frames; ++f) {
+        sum += (c.poses.position(f, left).y + c.poses.position(f, right).y) / 2 - c.poses.position(f, neck).y;
+      }
+      return sum / c.poses.frames;
+    };
+    EXPECT_NEAR(shoulders_above_neck(answer), shoulders_above_neck(in), 3.0);
   }
 }
 
