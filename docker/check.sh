@@ -15,6 +15,7 @@ port=${MOTIONSTYLE_CHECK_PORT:-18931}
 mirror=${MOTIONSTYLE_DEBIAN_MIRROR:-http://deb.debian.org/debian}
 say() { printf 'check: %s\n' "$*"; }
 fail() { printf 'check: FAILED: %s\n' "$*" >&2; exit 1; }
+trap 'fail "line $LINENO: $BASH_COMMAND"' ERR
 
 if command -v docker >/dev/null && docker info >/dev/null 2>&1; then
   tool=docker
@@ -73,7 +74,10 @@ fi
 revision=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
 say "building $image at revision $revision with $jobs jobs"
 started=$(date +%s)
-$tool build "${runtime_flags[@]}" --network host -f docker/Dockerfile --build-arg REVISION="$revision" --build-arg JOBS="$jobs" \
+# Podman writes OCI images by default, which have no HEALTHCHECK; Docker's format keeps it.
+format=()
+[ "$tool" = podman ] && format=(--format docker)
+$tool build "${runtime_flags[@]}" "${format[@]}" --network host -f docker/Dockerfile --build-arg REVISION="$revision" --build-arg JOBS="$jobs" \
   -t "$image" . >/tmp/motionstyle-image-build.log 2>&1 || { tail -30 /tmp/motionstyle-image-build.log; fail "build (log: /tmp/motionstyle-image-build.log)"; }
 say "built in $(( $(date +%s) - started )) s"
 size=$($tool image inspect "$image" --format '{{.Size}}')
@@ -136,7 +140,7 @@ else
   say "HEALTHCHECK on port $port: $health"
 fi
 rss=$($tool exec motionstyle-check bash -c \
-  'for p in /proc/[0-9]*; do [ "$(cat $p/comm 2>/dev/null)" = motionstyle-serv ] && exec grep VmRSS $p/status; done' | awk '{print $2}')
+  'for p in /proc/[0-9]*; do [ "$(cat $p/comm 2>/dev/null)" = motionstyle-ser ] && exec grep VmRSS $p/status; done; exit 1' | awk '{print $2}')
 say "server resident memory after a transfer: $(( rss / 1024 )) MB"
 
 say "SIGTERM under load"
