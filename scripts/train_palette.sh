@@ -9,7 +9,7 @@
 #   scripts/train_palette.sh CACHE WORK OUT [TRANSFER_STEPS]
 # CACHE: built by `motionstyle-train cache --data DATASET2,DATASET1 --out CACHE` (README).
 set -euo pipefail
-cache=$1 work=$2 out=$3 transfer_steps=${4:-12000}
+cache=$1 work=$2 out=$3 transfer_steps=${4:-7000}
 here=$(cd "$(dirname "$0")/.." && pwd)
 train=${MOTIONSTYLE_TRAIN:-$here/build/core/motionstyle-train}
 bundle=$here/models/default
@@ -23,7 +23,9 @@ mkdir -p "$work" "$out"
   --init "$bundle/contact_net.ckpt"
 [ -f "$out/manifold.ckpt" ] || "$train" manifold "${common[@]}" --steps 3000 --lr 2e-4 \
   --init "$bundle/manifold.ckpt"
-# The transfer net against those three, frozen, with the bundle's recipe (MODEL_CARD.md).
-"$train" transfer_net "${common[@]}" --steps "$transfer_steps" --lr 3e-4 --init "$bundle/transfer_net.ckpt" \
+# The transfer net against those three, frozen, with the bundle's recipe (MODEL_CARD.md), from
+# the bundle's at a lower rate (3e-4 unlearnt dataset 2's active), and 70% of its style clips of
+# a style the content was taken in, so that the posture loss has a target (--paired-style).
+"$train" transfer_net "${common[@]}" --steps "$transfer_steps" --lr 2e-4 --init "$bundle/transfer_net.ckpt" \
   --posture-weight 8 --bounce-from-style --sway-from-style --timing-weight 4 --timing-bounce-weight 1 \
-  --timing-owns-rhythm --autocast-bf16
+  --timing-owns-rhythm --autocast-bf16 --paired-style 0.7 --checkpoint-every 250
