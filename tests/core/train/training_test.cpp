@@ -147,6 +147,31 @@ TEST(TrainingSet, SamplesTheRealWindowOfAContentInAnotherStyle) {
   EXPECT_TRUE(is_window_of_clip(b.features[1], true));
 }
 
+// --paired-style: a style clip drawn for a content is of a style that content was taken in,
+// so that sample_matching finds the real target; without pairing, mostly not.
+TEST(TrainingSet, StyleClipsForAContentAreOfAStyleItWasTakenIn) {
+  const TrainingSet& data = sample_training_set();
+  const FeatureCache& cache = data.cache();
+  std::mt19937 rng(9);
+  const WindowBatch contents = data.sample(rng, 400, Split::kTrain, 0.0);
+  const auto share_with_target = [&](double paired) {
+    const WindowBatch styles = data.sample_styles_for(rng, contents, paired, 0.0);
+    int with_target = 0;
+    for (int i = 0; i < 400; ++i) {
+      const int64_t content = contents.contents[i].item<int64_t>(), style = styles.styles[i].item<int64_t>();
+      for (const int clip : data.clips(Split::kTrain)) {
+        if (cache.clips[clip].content == content && cache.clips[clip].style == style) {
+          ++with_target;
+          break;
+        }
+      }
+    }
+    return with_target / 400.0;
+  };
+  EXPECT_EQ(share_with_target(1.0), 1.0);
+  EXPECT_LT(share_with_target(0.0), 0.5);  // The samples: ten clips, few of one content.
+}
+
 TEST(Training, ContactNetLossFallsAndTrainingResumes) {
   const TrainingSet& data = sample_training_set();
   TrainerOptions o = options_for("contact", 60);
