@@ -35,9 +35,9 @@ spec:
             - {name: MOTIONSTYLE_MAX_QUEUE, value: "64"}
             - {name: MOTIONSTYLE_REQUEST_TIMEOUT_MS, value: "60000"}
             # Request bodies held at once (MiB); past it, 503 with Retry-After. The memory limit is
-            # this budget, plus the server under steady load (about 370 MB resident: models,
-            # workers, allocator; bench/RESULTS.md), plus room for what handlers build from the
-            # bodies: 256 + 370 + ~400 within 1Gi.
+            # this budget, plus the server under steady load (358 MB resident: library code,
+            # models and batch buffers, the allocator's kept free memory; bench/RESULTS.md), plus
+            # room for what handlers build from the bodies: 256 + 358 + ~400 within 1Gi.
             - {name: MOTIONSTYLE_MAX_INFLIGHT_MB, value: "256"}
             # Optional: kubectl create secret generic motionstyle-api-keys --from-literal=keys=KEY1,KEY2
             - name: MOTIONSTYLE_API_KEYS

@@ -52,8 +52,8 @@ after(async () => {
   denied?.close();
 });
 
-// Our page with its transfer run, and the console errors seen on the way.
-async function pageWithResult() {
+// Our page, loaded with its sample clip shown, and the console errors seen on the way.
+async function loadedPage() {
   const page = await browser.newPage({ acceptDownloads: true, viewport: { width: 1320, height: 900 } });
   const errors = [];
   page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
@@ -61,6 +61,12 @@ async function pageWithResult() {
   await page.goto(`${open.url}/`);
   await page.waitForSelector("body[data-loaded=yes]");
   await page.waitForFunction(() => document.getElementById("content-name").textContent.includes("frames"));
+  return { page, errors };
+}
+
+// Our page with its transfer run.
+async function pageWithResult() {
+  const { page, errors } = await loadedPage();
   await page.selectOption("#style-name", "elderly");
   await page.click("#run");
   await page.waitForSelector("body[data-result]", { timeout: 60000 });
@@ -87,13 +93,7 @@ test("the page loads, runs a transfer and downloads exactly the API's answer", a
 });
 
 test("a mix of two styles is asked for and answered", async () => {
-  const page = await browser.newPage({ viewport: { width: 1320, height: 900 } });
-  const errors = [];
-  page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
-  page.on("pageerror", (e) => errors.push(String(e)));
-  await page.goto(`${open.url}/`);
-  await page.waitForSelector("body[data-loaded=yes]");
-  await page.waitForFunction(() => document.getElementById("content-name").textContent.includes("frames"));
+  const { page, errors } = await loadedPage();
   assert.equal(await page.isDisabled("#mix-weight"), true);
   await page.selectOption("#style-name", "feminine");
   await page.selectOption("#mix-name", "youthful");
@@ -128,13 +128,7 @@ const droppedRigs = [
 
 for (const rig of droppedRigs) {
   test(`dropping ${rig.file} restyles it and shows it on its own rig`, async () => {
-    const page = await browser.newPage({ acceptDownloads: true, viewport: { width: 1320, height: 900 } });
-    const errors = [];
-    page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
-    page.on("pageerror", (e) => errors.push(String(e)));
-    await page.goto(`${open.url}/`);
-    await page.waitForSelector("body[data-loaded=yes]");
-    await page.waitForFunction(() => document.getElementById("content-name").textContent.includes("frames"));
+    const { page, errors } = await loadedPage();
     const name = rig.file.split("/").pop();
     const bytes = readFileSync(rig.file.startsWith("/") ? rig.file : join(root, rig.file)).toString("base64");
     const dataTransfer = await page.evaluateHandle(({ bytes, name }) => {
