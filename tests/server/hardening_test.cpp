@@ -235,6 +235,10 @@ TEST(Hardening, MetricsShowTheResidentSizeAndTheHeap) {
     weights += static_cast<double>(file.tellg());
   }
   EXPECT_NEAR(resident, resident_kb(server.pid()) * 1024.0, 64e6);
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer's allocator stands in for glibc's, whose statistics then read zero.
+  GTEST_SKIP() << "malloc statistics are glibc's; this build allocates through AddressSanitizer";
+#endif
   EXPECT_GT(in_use, 0.5 * weights);
   EXPECT_LT(in_use, resident);
   EXPECT_GE(mapped, 0);
