@@ -1,5 +1,6 @@
 #include "core/train/manifold_probe.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <random>
@@ -99,11 +100,19 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
   std::mt19937 rng(options.seed);
   const auto batches = data.sequential(Split::kValidation, 32);
   int done = 0;
+  const size_t variants = options.variants > 0 ? std::min<size_t>(options.variants, kVariantCount) : kVariantCount;
+  const auto probed_style = [&](size_t style) {
+    return options.styles.empty() ||
+           std::find(options.styles.begin(), options.styles.end(), models.styles()[style]) != options.styles.end();
+  };
+  size_t seen = 0;
   for (const WindowBatch& content : batches) {
     if (options.max_batches > 0 && done >= options.max_batches) break;
-    ++done;
+    ++seen;
+    bool had_pairs = false;
     const int64_t n = content.hip.size(0);
     for (size_t style = 0; style < styles; ++style) {
+      if (!probed_style(style)) continue;
       std::vector<WindowRequest> requests;
       for (int64_t i = 0; i < n; ++i) {
         requests.push_back({static_cast<int>(content.contents[i].item<int64_t>()), static_cast<int>(style), false});
@@ -112,6 +121,7 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
       // Pairs whose target exists and differs in style from the content.
       const torch::Tensor keep = (found_all > 0.5).logical_and(content.styles != static_cast<int64_t>(style));
       if (keep.sum().item<int64_t>() == 0) continue;
+      had_pairs = true;
       const torch::Tensor index = keep.nonzero().squeeze(1);
       const torch::Tensor content_hip = content.hip.index_select(0, index);
       const torch::Tensor content_features = content.features.index_select(0, index);
@@ -149,7 +159,7 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
         target_latent[style].add_unfitted(measure.statistics(manifold->decode(content_hip, latent)), target_statistics,
                                           latent, torch::ones({index.size(0)}));
       }
-      for (size_t v = 0; v < kVariantCount; ++v) {
+      for (size_t v = 0; v < variants; ++v) {
         const Variant& variant = kVariants[v];
         const torch::Tensor base_hip = variant.target_hip ? target_hip : content_hip;
         torch::Tensor latent;
@@ -185,7 +195,8 @@ std::string probe_manifold_posture(const nn::ModelBundle& models, const Training
         }
       }
     }
-    std::fprintf(stderr, "\r  probed %d/%zu batches   ", done, batches.size());
+    done += had_pairs;
+    std::fprintf(stderr, "\r  probed %d batches with pairs, %zu/%zu seen   ", done, seen, batches.size());
   }
   std::fprintf(stderr, "\n");
   std::ostringstream out;

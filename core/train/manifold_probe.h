@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/nn/model_bundle.h"
 #include "core/train/training_set.h"
@@ -15,7 +16,10 @@ namespace motionstyle {
 struct ManifoldProbeOptions {
   int steps = 150;          // Adam steps per batch of pairs.
   double rate = 0.05;       // On the latent and on the free parts of the hip velocity.
-  int max_batches = 0;      // 0: every validation window once as content.
+  int max_batches = 0;      // 0: every validation window once as content; else this many batches that had pairs.
+  std::vector<std::string> styles;  // Target styles to probe (empty: every style of the models).
+  int variants = 0;         // Only the first N hip-velocity variants (0: all five).
+
   unsigned seed = 3;        // Draws the target windows.
 };
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -88,9 +89,12 @@ const char* kUsage =
     "    clips is seen.\n"
     "  report --models DIR --cache FILE [--samples N]: the model card's figures on the\n"
     "    validation split, as JSON.\n"
-    "  probe --models DIR --cache FILE [--batches N] [--steps N]: how much of each style's\n"
-    "    posture the manifold can carry on another clip's hip velocity (the latent fitted to a\n"
-    "    real window of the content in the target style), as a markdown table.\n";
+    "  probe --models DIR --cache FILE [--batches N] [--steps N] [--styles A,B] [--variants N]:\n"
+    "    how much of each style's posture the manifold can carry on another clip's hip velocity\n"
+    "    (the latent fitted to a real window of the content in the target style), as a markdown\n"
+    "    table. --batches: stop after N batches of 32 windows that had pairs; --styles: only\n"
+    "    these target styles; --variants N: only the first N hip-velocity variants (1: the\n"
+    "    target's own h, 2: and the content's).\n";
 
 int run_cache(const std::vector<std::string>& args) {
   std::string data, out;
@@ -318,7 +322,11 @@ int run_probe(const std::vector<std::string>& args) {
     else if (args[i] == "--cache" && i + 1 < args.size()) cache_path = args[++i];
     else if (args[i] == "--batches" && i + 1 < args.size()) options.max_batches = std::stoi(args[++i]);
     else if (args[i] == "--steps" && i + 1 < args.size()) options.steps = std::stoi(args[++i]);
-    else {
+    else if (args[i] == "--variants" && i + 1 < args.size()) options.variants = std::stoi(args[++i]);
+    else if (args[i] == "--styles" && i + 1 < args.size()) {
+      std::stringstream list(args[++i]);
+      for (std::string name; std::getline(list, name, ',');) options.styles.push_back(name);
+    } else {
       std::cerr << "motionstyle-train probe: unexpected argument '" << args[i] << "'\n" << kUsage;
       return 2;
     }
