@@ -128,6 +128,14 @@ void TrainingSet::window_into(int clip_index, int start, bool mirrored, float* o
   }
 }
 
+void TrainingSet::put_window(WindowBatch& b, int i, int clip, int start, bool mirrored) const {
+  window_into(clip, start, mirrored, b.features[i].data_ptr<float>(), b.hip[i].data_ptr<float>(),
+              b.contacts[i].data_ptr<float>());
+  b.styles[i] = cache_.clips[clip].style;
+  b.contents[i] = cache_.clips[clip].content;
+  b.mirrored[i] = mirrored;
+}
+
 WindowBatch TrainingSet::sample(std::mt19937& rng, int batch, Split split,
                                 double mirror_probability) const {
   const auto& list = clips(split);
@@ -138,12 +146,7 @@ WindowBatch TrainingSet::sample(std::mt19937& rng, int batch, Split split,
   for (int i = 0; i < batch; ++i) {
     const auto [clip, start] = weighted ? draw_weighted_window(rng, list, offsets, train_weight_offsets_)
                                         : draw_window(rng, list, offsets);
-    const bool mirrored = mirror(rng);
-    window_into(clip, start, mirrored, b.features[i].data_ptr<float>(),
-                b.hip[i].data_ptr<float>(), b.contacts[i].data_ptr<float>());
-    b.styles[i] = cache_.clips[clip].style;
-    b.contents[i] = cache_.clips[clip].content;
-    b.mirrored[i] = mirrored;
+    put_window(b, i, clip, start, mirror(rng));
   }
   return b;
 }
@@ -164,13 +167,7 @@ WindowBatch TrainingSet::sample_styles_for(std::mt19937& rng, const WindowBatch&
       drawn = weighted ? draw_weighted_window(rng, train_clips_, train_offsets_, train_weight_offsets_)
                        : draw_window(rng, train_clips_, train_offsets_);
     }
-    const auto [clip, start] = drawn;
-    const bool mirrored = mirror(rng);
-    window_into(clip, start, mirrored, b.features[i].data_ptr<float>(), b.hip[i].data_ptr<float>(),
-                b.contacts[i].data_ptr<float>());
-    b.styles[i] = cache_.clips[clip].style;
-    b.contents[i] = cache_.clips[clip].content;
-    b.mirrored[i] = mirrored;
+    put_window(b, i, drawn.first, drawn.second, mirror(rng));
   }
   return b;
 }
@@ -211,12 +208,7 @@ std::vector<WindowBatch> TrainingSet::sequential(Split split, int batch) const {
     const int n = static_cast<int>(std::min<size_t>(batch, windows.size() - first));
     WindowBatch b = make_batch(n, window_, cache_.feature_dimension);
     for (int i = 0; i < n; ++i) {
-      const auto [clip, start] = windows[first + i];
-      window_into(clip, start, false, b.features[i].data_ptr<float>(), b.hip[i].data_ptr<float>(),
-                  b.contacts[i].data_ptr<float>());
-      b.styles[i] = cache_.clips[clip].style;
-      b.contents[i] = cache_.clips[clip].content;
-      b.mirrored[i] = false;
+      put_window(b, i, windows[first + i].first, windows[first + i].second, false);
     }
     out.push_back(std::move(b));
   }

@@ -84,6 +84,9 @@ class TrainingSet {
                    float* out_contacts) const;
 
  private:
+  // Window `start` of `clip` as row `i` of `b`, with its labels.
+  void put_window(WindowBatch& b, int i, int clip, int start, bool mirrored) const;
+
   FeatureCache cache_;
   int window_;
   NormalizationStats feature_stats_;
