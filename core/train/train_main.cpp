@@ -27,7 +27,8 @@ const char* kUsage =
     "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
-    "                         [--spread-weight F] [--style-weight F] [--posture-weight F]\n"
+    "                         [--spread-weight F] [--style-weight F] [--classifier-weight F]\n"
+    "                         [--posture-weight F]\n"
     "                         [--posture-gaussian] [--posture-spread-weight F]\n"
     "                         [--bounce-from-style] [--sway-from-style] [--foot-weight F]\n"
     "                         [--timing-bounce-weight F] [--timing-bounce-moving-only]\n"
@@ -49,6 +50,8 @@ const char* kUsage =
     "    --spread-weight: the manifold's loss on each feature's range over the window, decoded\n"
     "    against real (default 0);\n"
     "    --style-weight: the transfer net's L_style weight (default 0, as in the paper);\n"
+    "    --classifier-weight: its loss of the frozen style classifier's cross-entropy on the\n"
+    "    output against the style clip's style (default 0);\n"
     "    --posture-weight: its supervised posture loss against the real clip of the content in\n"
     "    the target style (default 0); --posture-gaussian: that loss is the squared difference of each\n"
     "    posture statistic in units of its spread between performances of one content and style\n"
@@ -177,6 +180,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--beta" && has_value) beta = std::stod(args[++i]);
     else if (a == "--spread-weight" && has_value) spread_weight = std::stod(args[++i]);
     else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
+    else if (a == "--classifier-weight" && has_value) transfer_weights.classifier = std::stod(args[++i]);
     else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
     else if (a == "--paired-style" && has_value) transfer_weights.paired_style = std::stod(args[++i]);
     else if (a == "--posture-gaussian") transfer_weights.posture_gaussian = true;

@@ -33,6 +33,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       : NetworkTrainer("transfer_net", nn::TransferNet(o)), frozen_(std::move(frozen)), weights_(weights) {
     for (auto& p : frozen_->manifold()->parameters()) p.set_requires_grad(false);
     for (auto& p : frozen_->contact_net()->parameters()) p.set_requires_grad(false);
+    for (auto& p : frozen_->style_classifier()->parameters()) p.set_requires_grad(false);
     const auto& scale = frozen_->hip_scale();
     hip_scale_ = torch::tensor(std::vector<float>(scale.begin(), scale.end())).view({1, 1, 4});
   }
@@ -40,6 +41,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   std::string hyper_parameters() const override {
     auto j = nlohmann::json::parse(nn::to_json(net_->options()));
     j["style_weight"] = weights_.style;
+    j["classifier_weight"] = weights_.classifier;
     j["posture_weight"] = weights_.posture;
     j["posture_gaussian"] = weights_.posture_gaussian;
     j["posture_spread"] = weights_.posture_spread;
@@ -132,6 +134,12 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       const torch::Tensor foot = planted_foot_loss(foot_speed(data).speeds(posed), contact_probability(out.hip));
       if (weights_.foot > 0) total = total + weights_.foot * foot;
       losses.emplace_back("foot", foot.item<double>());
+      if (weights_.classifier > 0) {
+        const torch::Tensor logits = frozen_->style_classifier()->forward(posed);
+        const torch::Tensor classified = torch::cross_entropy_loss(logits, style_batch.styles);
+        total = total + weights_.classifier * classified;
+        losses.emplace_back("classifier", classified.item<double>());
+      }
     }
     if (weights_.style > 0) {
       // L_style (Eq. 4): Gram matrices of the manifold encoder's latent of the output and of s.

@@ -21,6 +21,10 @@ struct TransferLossWeights {
   bool timing_cross_entropy = false;
   // > 0 adds the paper's L_style (Eq. 4) with this weight; the paper's tables leave it out.
   double style = 0.0;
+  // > 0 adds the frozen style classifier's cross-entropy on the output (decoded as the posture
+  // loss decodes it) against the style clip's label: a target for every pair, where the posture
+  // loss has one only where the data holds the content in the target style.
+  double classifier = 0.0;
   // > 0 adds the supervised posture loss: the output of (content c in style s1, style clip of
   // style s2) against a real window of c performed in s2 (the data is a grid of contents x
   // styles), compared by posture statistics (core/train/posture_loss.h).

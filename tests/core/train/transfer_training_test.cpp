@@ -177,6 +177,17 @@ TEST(Training, TransferNetAddsEachOptionalTermAtItsWeight) {
   EXPECT_DOUBLE_EQ(spread_parameters["posture_spread"].get<double>(), 3.0);
   EXPECT_GT(std::fabs(named(spread_steps[0].second, "posture") - named(plain[0].second, "posture")), 1e-6);
 
+  // The frozen classifier's cross-entropy on the output enters at its weight on every step.
+  TransferLossWeights classified;
+  classified.classifier = 0.5;
+  const auto [classified_steps, classified_parameters] = two_steps(classified);
+  EXPECT_DOUBLE_EQ(classified_parameters["classifier_weight"].get<double>(), 0.5);
+  for (int i = 0; i < 2; ++i) {
+    const double term = named(classified_steps[i].second, "classifier");
+    ASSERT_GT(term, 1e-4);
+    EXPECT_NEAR(classified_steps[i].first - plain[i].first, 0.5 * term, 1e-4 * (1.0 + term));
+  }
+
   // L_ctt as cross-entropy of f_delta(H)'s logits against the thresholded contacts: larger
   // than the squared difference of probabilities (which is at most 1 per frame and small
   // where both agree), and it replaces that term at the same weight.
