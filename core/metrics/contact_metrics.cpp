@@ -1,5 +1,7 @@
 #include "core/metrics/contact_metrics.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -54,6 +56,10 @@ double ContactChangeCounts::precision() const {
 
 double ContactChangeCounts::recall() const {
   return truth == 0 ? 1.0 : static_cast<double>(truth_matched) / truth;
+}
+
+int contact_change_tolerance(double frame_time) {
+  return std::max(1, static_cast<int>(std::lround(kContactChangeTolerance / 30.0 / frame_time)));
 }
 
 ContactChangeCounts count_contact_changes(const ContactLabels& predicted, const ContactLabels& truth,

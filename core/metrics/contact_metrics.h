@@ -10,6 +10,10 @@ namespace motionstyle {
 // the contact labels themselves at heel strike and toe-off (docs/contacts.md).
 constexpr int kContactChangeTolerance = 3;
 
+// That tolerance (0.1 s) in frames of a clip at `frame_time` seconds a frame: 3 at 30 fps, 12 at
+// 120, so that a clip's own-rate labels are matched as loosely in time as the model's.
+int contact_change_tolerance(double frame_time);
+
 // Counts, so that scores can be summed over many clips before dividing.
 struct ContactChangeCounts {
   long predicted = 0;          // Contact changes (touch-down or lift-off, per foot) predicted.

@@ -209,7 +209,8 @@ Result<ContactEditResult> Stylizer::edit_contacts(const ContactEditRequest& requ
   out.requested = wanted.value();
   out.agreement_before = agreement(own.value(), out.requested);
   out.agreement_after = agreement(result.value().contacts, out.requested);
-  out.changes = count_contact_changes(result.value().contacts, out.requested);
+  out.changes = count_contact_changes(result.value().contacts, out.requested,
+                                      contact_change_tolerance(motion.analysis.source_frame_time));
   out.motion = std::move(result.value());
   return out;
 }

@@ -33,7 +33,8 @@ Result<nlohmann::json> quality_report(const Stylizer& stylizer, const MotionInpu
   const double to_clip_units = 1.0 / m.position_scale;
   const ClipAnalysis& a = m.analysis;
   nlohmann::json out;
-  const ContactChangeCounts counts = count_contact_changes(own.value(), truth.value());
+  const ContactChangeCounts counts = count_contact_changes(own.value(), truth.value(),
+                                                                  contact_change_tolerance(motion.clip.frame_time));
   out["contact_precision"] = counts.precision();
   out["contact_recall"] = counts.recall();
   out["contacts_against"] = reference ? "reference" : "hip_velocity";

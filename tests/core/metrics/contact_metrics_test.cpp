@@ -48,6 +48,26 @@ TEST(ContactPrecisionRecall, RealClipAgainstItselfShiftedByTwoFrames) {
   EXPECT_LT(count_contact_changes(shifted, labels, 1).recall(), 0.2);
 }
 
+// A clip's own-rate labels are matched within 0.1 s whatever its rate: at 120 fps a
+// change 8 frames (67 ms) off is matched, as 2 frames off are at 30 fps.
+TEST(ContactPrecisionRecall, TheToleranceIsATimeAtEveryFrameRate) {
+  EXPECT_EQ(contact_change_tolerance(1.0 / 30), kContactChangeTolerance);
+  EXPECT_EQ(contact_change_tolerance(1.0 / 120), 12);
+  EXPECT_EQ(contact_change_tolerance(1.0 / 24), 2);
+  EXPECT_EQ(contact_change_tolerance(1.0 / 5), 1);
+  const Clip clip = testing::load_sample("dataset-2_walk_normal_001");
+  const ContactLabels labels = detect_contacts(forward_kinematics(clip), BodyJoints::Resolve(*clip.skeleton).value(),
+                                               clip.frame_time);
+  // The same labels at four times the rate, shifted by 8 frames there.
+  ContactLabels fast(labels.size() * 4), shifted(labels.size() * 4);
+  for (size_t f = 0; f < fast.size(); ++f) {
+    fast[f] = labels[f / 4];
+    shifted[f] = labels[(f >= 8 ? f - 8 : 0) / 4];
+  }
+  EXPECT_GT(count_contact_changes(shifted, fast, contact_change_tolerance(1.0 / 120)).recall(), 0.9);
+  EXPECT_LT(count_contact_changes(shifted, fast, kContactChangeTolerance).recall(), 0.2);
+}
+
 TEST(TouchDowns, CountEachFootComingDownButNotAContactAtTheStart) {
   // Left: planted at the start (not a touch-down), then down again at frame 4. Right: down at 2.
   const ContactLabels labels = from_string("##..##", "..##..");
