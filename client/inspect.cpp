@@ -13,6 +13,7 @@
 #include "core/motion/bvh.h"
 #include "core/motion/gltf.h"
 #include "core/motion/kinematics.h"
+#include "core/motion/treadmill.h"
 
 namespace motionstyle {
 namespace {
@@ -85,8 +86,13 @@ InspectReport inspect_clip(const std::string& file, const Clip& clip, const Join
   const BodyJoints body = BodyJoints::Resolve(*clip.skeleton, names).value();
   const GlobalPoses poses = forward_kinematics(clip);
   const RootTrajectory root = compute_root_trajectory(poses, body, clip.frame_time);
-  report.hip = compute_hip_velocity(poses, body, root);
-  report.contacts = detect_contacts(poses, body, clip.frame_time);
+  GlobalPoses walked = poses;
+  if (const auto belt = treadmill_belt(poses, body, clip.frame_time)) {
+    report.in_place_stride_cm_s = length(*belt);
+    carry_along(&walked, -*belt * clip.frame_time);
+  }
+  report.hip = compute_hip_velocity(walked, body, compute_root_trajectory(walked, body, clip.frame_time));
+  report.contacts = detect_contacts(walked, body, clip.frame_time);
   report.hip_height_cm = hip_height(*clip.skeleton, names).value();
   double path = 0;
   for (int f = 1; f < clip.frames; ++f) {
@@ -121,6 +127,12 @@ std::string report_text(const InspectReport& r) {
                 "  hips travel %.0f cm at %.0f cm/s on average, facing turns %+.0f degrees\n",
                 *r.path_length_cm, *r.mean_speed_cm_s, *r.turn_degrees);
   out += line;
+  if (r.in_place_stride_cm_s) {
+    std::snprintf(line, sizeof line,
+                  "  in place: the feet stride under the hips at %.0f cm/s, as on a treadmill; read walked off it\n",
+                  *r.in_place_stride_cm_s);
+    out += line;
+  }
   std::snprintf(line, sizeof line,
                 "  contacts: left foot down %s of frames (%d touch-downs), right %s (%d)\n",
                 percent(r.contacts, 0).c_str(), r.steps_left, percent(r.contacts, 1).c_str(),
@@ -144,6 +156,7 @@ std::string report_json(const InspectReport& r) {
     j["path_length_cm"] = *r.path_length_cm;
     j["turn_degrees"] = *r.turn_degrees;
     j["mean_speed_cm_s"] = *r.mean_speed_cm_s;
+    j["in_place_stride_cm_s"] = r.in_place_stride_cm_s ? nlohmann::json(*r.in_place_stride_cm_s) : nlohmann::json();
     j["touch_downs"] = {{"left", r.steps_left}, {"right", r.steps_right}};
     nlohmann::json contacts = nlohmann::json::array();
     for (const auto& c : r.contacts) contacts.push_back({c[0], c[1]});

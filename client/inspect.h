@@ -25,6 +25,9 @@ struct InspectReport {
   std::optional<double> path_length_cm;     // Ground path of the hips.
   std::optional<double> turn_degrees;       // Net change of facing, + = left.
   std::optional<double> mean_speed_cm_s;
+  // An in-place cycle's belt speed (treadmill.h); the hip velocity and contacts are then read
+  // with the clip walked off the belt, as the model reads it.
+  std::optional<double> in_place_stride_cm_s;
   HipVelocity hip;                          // At the clip's own frame rate.
   ContactLabels contacts;                   // Per frame of the clip.
   int steps_left = 0, steps_right = 0;      // Touch-downs.

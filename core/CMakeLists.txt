@@ -23,6 +23,7 @@ add_library(motionstyle_motion
   motion/rig_presets.cpp
   motion/rotation.cpp
   motion/skeleton.cpp
+  motion/treadmill.cpp
   motion/rig_proportions.cpp
   motion/rest_pose.cpp
   motion/loop.cpp

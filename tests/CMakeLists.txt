@@ -18,6 +18,7 @@ add_executable(motionstyle_tests
   core/motion/kinematics_test.cpp
   core/motion/local_frame_test.cpp
   core/motion/loop_test.cpp
+  core/motion/treadmill_test.cpp
   core/motion/mirror_test.cpp
   core/motion/resample_test.cpp
   core/motion/rig_presets_test.cpp

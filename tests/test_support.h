@@ -72,4 +72,20 @@ inline Clip game_walk_loop(bool in_place) {
   return loop;
 }
 
+// A real walk as an in-place export has it: the hips' mean travel over the clip taken out, so
+// that the body walks on the spot and its planted feet slide backward (treadmill.h).
+inline Clip on_treadmill(const Clip& walk) {
+  Clip out = walk;
+  const Skeleton::Joint& hips = walk.skeleton->joint(walk.skeleton->find("Hips"));
+  const double* first = walk.frame(0);
+  const double* last = walk.frame(walk.frames - 1);
+  for (int f = 0; f < walk.frames; ++f) {
+    const double t = static_cast<double>(f) / (walk.frames - 1);
+    for (int c : {0, 2}) {
+      out.frame(f)[hips.first_channel + c] -= (last[hips.first_channel + c] - first[hips.first_channel + c]) * t;
+    }
+  }
+  return out;
+}
+
 }  // namespace motionstyle::testing

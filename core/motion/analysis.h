@@ -20,6 +20,9 @@ struct ClipAnalysis {
   HipVelocity hip;
   ContactLabels contacts;
   PoseFeatures features;  // Over feature_joint_names().
+  // An in-place cycle's belt (treadmill.h), model cm per frame at 30 fps; zero for a clip that
+  // travels. The poses and everything read from them are those carried along against it.
+  Vec3 treadmill_belt;
 };
 
 // World poses of `clip` (at its own rate) as the model sees them: forward kinematics, the
@@ -28,7 +31,8 @@ struct ClipAnalysis {
 Result<GlobalPoses> model_view_poses(const Clip& clip, const JointNameMap& names, double position_scale,
                                      const RigProportions* model_proportions, const RestPoseRetarget* retarget);
 
-// Fails with the list of missing joints when the clip lacks one the model needs.
+// Fails with the list of missing joints when the clip lacks one the model needs. An in-place
+// cycle is read walked off its belt (treadmill.h).
 // `position_scale` multiplies every world position after forward kinematics (before root, hip
 // velocity, contacts and features): the ratio of the model skeleton's hip height to the clip's,
 // so that a rig of other proportions is seen at the model's size. With `model_proportions`, the

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/motion/treadmill.h"
 #include "core/stylize/stylizer.h"
 
 namespace motionstyle {
@@ -119,6 +120,9 @@ Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap&
   if (!body.ok()) return body.status();
   auto poses = model_view_poses(clip, names, position_scale, model_proportions, retarget);
   if (!poses.ok()) return poses.status();
+  if (const auto belt = treadmill_belt(poses.value(), body.value(), clip.frame_time)) {
+    carry_along(&poses.value(), -*belt * clip.frame_time);
+  }
   return detect_contacts(poses.value(), body.value(), clip.frame_time);
 }
 

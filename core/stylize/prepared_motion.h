@@ -46,7 +46,8 @@ HipVelocity hip_from_normalised(const std::vector<float>& hip, const std::vector
 std::vector<float> normalised_hip(const HipVelocity& hip, const std::vector<float>& hip_scale);
 
 // Contacts of a clip at its own frame rate, with positions at the model's size (and on the
-// model's proportions, where given), as prepare_motion sees them.
+// model's proportions, where given), as prepare_motion sees them: an in-place cycle's read off
+// its belt.
 Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale,
                                            const RigProportions* model_proportions = nullptr,
                                            const RestPoseRetarget* retarget = nullptr);

@@ -185,8 +185,7 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
   const int hips = input.body.hips;
   const int dimension = static_cast<int>(feature_joint_names().size()) * kFeaturesPerJoint;
   const int frames = std::min(motion.frames(), input.clip.frames);
-  const RootTrajectory root =
-      integrate_hip_velocity(motion.hip, input.root.positions[0], input.root.yaw[0]);
+  RootTrajectory root = integrate_hip_velocity(motion.hip, input.root.positions[0], input.root.yaw[0]);
   const double to_input_units = 1.0 / position_scale;
   std::vector<Vec3> tracked = tracked_positions(motion, root, frames);
   const int tracked_joints = static_cast<int>(feature_joint_names().size());
@@ -196,6 +195,15 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
   if (planted) {
     lock_planted_feet(&tracked, frames, *planted, foot_lengths(skeleton, aim, aim_child, position_scale),
                       pin_every_stance);
+  }
+  // An in-place cycle's answer goes back onto its belt, its feet pinned on the ground sliding
+  // with it as the input's do.
+  const Vec3& belt = input.treadmill_belt;
+  if (belt.x != 0 || belt.z != 0) {
+    for (int f = 0; f < frames; ++f) {
+      root.positions[f] += belt * static_cast<double>(f);
+      for (int s = 0; s < tracked_joints; ++s) tracked[static_cast<size_t>(f) * tracked_joints + s] += belt * static_cast<double>(f);
+    }
   }
   // For each thigh (hip joint) of the skeleton: the ankle's feature slot and joint, or -1.
   std::vector<int> thigh_ankle(skeleton.joint_count(), -1), thigh_ankle_joint(skeleton.joint_count(), -1);

@@ -336,3 +336,38 @@ TEST(Transfer, AGameLoopShorterThanASecondIsRestyledAsALoop) {
 
 }  // namespace
 }  // namespace motionstyle::testing
+
+namespace motionstyle::testing {
+namespace {
+
+// An in-place export (treadmill.h): restyled walked off its belt and put back on it, so the
+// answer walks on the spot as the input does, its planted feet sliding with the belt, and steps
+// when the input steps.
+TEST(Transfer, AnInPlaceWalkIsRestyledOnTheSpotWithItsSteps) {
+  const std::pair<const char*, Clip> clips[] = {
+      {"a walk on the spot", on_treadmill(load_sample("dataset-2_walk_normal_001"))},
+      {"a game loop in place", game_walk_loop(true)}};
+  for (const auto& [name, in_place] : clips) {
+    SCOPED_TRACE(name);
+    TransferRequest request{{in_place, {}}, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {}, 1.0};
+    auto result = bundled_stylizer().transfer(request);
+    ASSERT_TRUE(result.ok()) << result.message();
+    const Clip& out = result.value().clip;
+    const ClipAnalysis in = analysed(in_place), answer = analysed(out);
+    const double belt = length(in.treadmill_belt);
+    ASSERT_GT(belt, 0.0);
+    EXPECT_NEAR(length(answer.treadmill_belt), belt, 0.2 * belt);
+    // On the spot: the hips' net travel (read walked off, less the belt's carry) a small part of the belt's.
+    const Vec3 travel = answer.poses.position(answer.poses.frames - 1, answer.body.hips) -
+                        answer.poses.position(0, answer.body.hips) + answer.treadmill_belt * (answer.poses.frames - 1.0);
+    EXPECT_LT(std::hypot(travel.x, travel.z), 0.1 * belt * (answer.poses.frames - 1));
+    const ContactChangeCounts counts = count_contact_changes(answer.contacts, in.contacts);
+    std::printf("%s: belt %.0f -> %.0f cm/s, contacts P/R %.2f/%.2f\n", name, belt * 30,
+                length(answer.treadmill_belt) * 30, counts.precision(), counts.recall());
+    EXPECT_GE(counts.precision(), 0.9);
+    EXPECT_GE(counts.recall(), 0.9);
+  }
+}
+
+}  // namespace
+}  // namespace motionstyle::testing
