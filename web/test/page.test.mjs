@@ -112,12 +112,15 @@ test("a mix of two styles is asked for and answered", async () => {
 // The rigs users bring, dropped onto the page as a file manager drops them: real CMU capture
 // (BVH, CMU units and rest pose), an animation-only Mixamo node tree (as Babylon.js writes it),
 // a Mixamo character whose mesh is declared Draco-compressed (as three.js's Xbot; its bytes are
-// no real Draco stream, so the page shows its bones), and Blender's skinned character.
+// no real Draco stream, so the page shows its bones), Blender's skinned character, and Rigify's
+// metarig animated in Blender (Z-up BVH, and a GLB with a skinned mesh).
 const droppedRigs = [
   { file: "tests/data/cmu/131_01.bvh", mesh: false },
   { file: "tests/data/gltf_rigs/walk_node_tree.glb", mesh: false },
   { file: "tests/data/gltf_rigs/walk_wave_draco.glb", mesh: false, expectErrors: /DRACOLoader/ },
   { file: "tests/data/blender/walk.glb", mesh: true },
+  { file: "tests/data/blender_metarig/metarig_walk.bvh", mesh: false },
+  { file: "tests/data/blender_metarig/metarig_walk.glb", mesh: true },
   // Extra files of other rigs, tried where they are (not committed: their licences are unclear),
   // e.g. MOTIONSTYLE_PAGE_RIGS=/tmp/xbot.glb:mesh (three.js's Xbot, real Draco).
   ...(process.env.MOTIONSTYLE_PAGE_RIGS || "").split(",").filter(Boolean).map((entry) => {

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/metrics/contact_metrics.h"
+#include "core/motion/gltf.h"
 #include "core/motion/motion_import.h"
+#include "core/motion/text_file.h"
 #include "core/motion/rest_pose.h"
 #include "stylizer_test_support.h"
 
@@ -20,6 +22,16 @@ ImportedClip read_rig_clip(const std::string& relative) {
   auto clip = read_bvh_file(source_path(relative));
   if (!clip.ok()) throw std::runtime_error(clip.message());
   auto imported = import_clip(std::move(clip).value());
+  if (!imported.ok()) throw std::runtime_error(imported.message());
+  return std::move(imported).value();
+}
+
+ImportedClip read_gltf_rig_clip(const std::string& relative) {
+  auto bytes = read_text_file(source_path(relative));
+  if (!bytes.ok()) throw std::runtime_error(bytes.message());
+  auto gltf = parse_gltf(bytes.value());
+  if (!gltf.ok()) throw std::runtime_error(gltf.message());
+  auto imported = import_clip(std::move(gltf.value().clip));
   if (!imported.ok()) throw std::runtime_error(imported.message());
   return std::move(imported).value();
 }
@@ -160,6 +172,41 @@ TEST(OtherRigs, ARealCmuWalkKeepsItsContactsFloorAndPath) {
       return sum / c.poses.frames;
     };
     EXPECT_NEAR(shoulders_above_neck(answer), shoulders_above_neck(in), 3.0);
+  }
+}
+
+// Rigify's metarig animated in Blender from a capture walk and written by Blender's exporters
+// (tests/data/blender_metarig): its own names, rest pose, bone rolls, Z up (the BVH) and metres.
+TEST(OtherRigs, ABlenderMetarigWalkKeepsItsContactsFloorAndPath) {
+  const std::pair<const char*, ImportedClip> files[] = {
+      {"bvh", read_rig_clip("tests/data/blender_metarig/metarig_walk.bvh")},
+      {"glb", read_gltf_rig_clip("tests/data/blender_metarig/metarig_walk.glb")}};
+  for (const auto& [kind, rig] : files) {
+    SCOPED_TRACE(kind);
+    EXPECT_EQ(rig.report.rig, "blender");
+    EXPECT_EQ(rig.report.unit.name, "m");
+    EXPECT_EQ(rig.report.up_axis, std::string(kind) == "bvh" ? UpAxis::kZ : UpAxis::kY);
+    EXPECT_NEAR(rig.report.hip_height_cm, 80.1, 8.0);  // The capture's, which it was scaled to.
+    const Clip out = restyle({rig.clip, rig.names}, "elderly").clip;
+    EXPECT_EQ(out.frames, rig.clip.frames);
+    EXPECT_DOUBLE_EQ(out.frame_time, rig.clip.frame_time);
+    EXPECT_EQ(out.skeleton->joint_count(), rig.clip.skeleton->joint_count());
+    const ClipAnalysis in = analyse_clip(rig.clip, rig.names).value(), answer = analyse_clip(out, rig.names).value();
+    const ContactChangeCounts counts = count_contact_changes(answer.contacts, in.contacts);
+    std::printf("%s: contacts P/R %.2f/%.2f, floor %.2f cm, path %.1f%% of %.0f cm\n", kind, counts.precision(),
+                counts.recall(), feet_floor(answer) - feet_floor(in),
+                100 * trajectory_error(answer.root, in.root).xz_cm / path_length(in.root), path_length(in.root));
+    EXPECT_GE(counts.precision(), 0.9);
+    EXPECT_GE(counts.recall(), 0.9);
+    EXPECT_NEAR(feet_floor(answer), feet_floor(in), 1.0);
+    EXPECT_LT(trajectory_error(answer.root, in.root).xz_cm, 0.05 * path_length(in.root));
+    // The fingers the model does not know keep the input's animation.
+    const int finger = rig.clip.skeleton->find("f_index.02.L");
+    ASSERT_GE(finger, 0);
+    const PoseSequence a = decode_poses(rig.clip), b = decode_poses(out);
+    for (int f = 0; f < out.frames; f += 10) {
+      EXPECT_NEAR(std::fabs(dot(a.rotation(f, finger), b.rotation(f, finger))), 1.0, 1e-6);
+    }
   }
 }
 
