@@ -105,6 +105,7 @@ add_library(motionstyle_evaluation
   evaluation/evaluation.cpp
   evaluation/filmstrip.cpp
   evaluation/posture_classifier.cpp
+  evaluation/other_rigs.cpp
   evaluation/proportions.cpp
 )
 target_link_libraries(motionstyle_evaluation PUBLIC motionstyle_stylize)

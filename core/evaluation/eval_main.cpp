@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ const char* kUsage =
     "                        [--no-path-correction] [--no-reversal] [--precision P]\n"
     "                        [--no-contact-editing] [--pictures DIR]\n"
     "                        [--contents-of PREFIX] [--style-clips-of PREFIX]\n"
+    "                        [--other-rigs FILE,FILE]\n"
     "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
     "  validation clip of at least S seconds (default 3) is cut to S seconds and restyled by\n"
     "  another validation clip of another style (--pairings N: N times, drawn with --seed and\n"
@@ -31,7 +33,9 @@ const char* kUsage =
     "  the footstep and switching-legs experiments (the slowest part). --pictures: draw a few\n"
     "  transfers as SVG into DIR (docs/eval/ for docs/EVALUATION.md, which links them there).\n"
     "  --contents-of, --style-clips-of: only validation clips whose names start with PREFIX\n"
-    "  are contents, or style clips (one capture set's of several: PATH A,B and dataset-1_).\n";
+    "  are contents, or style clips (one capture set's of several: PATH A,B and dataset-1_).\n"
+    "  --other-rigs: clip files (BVH or glTF) of other rigs; the style experiment is repeated\n"
+    "  with every content and style clip retargeted onto each rig (rows \"Rig NAME\").\n";
 
 }  // namespace
 
@@ -50,6 +54,12 @@ int main(int argc, char** argv) {
     else if (a == "--limit" && has_value) options.limit = std::stoi(argv[++i]);
     else if (a == "--contents-of" && has_value) options.content_prefix = argv[++i];
     else if (a == "--style-clips-of" && has_value) options.style_prefix = argv[++i];
+    else if (a == "--other-rigs" && has_value) {
+      std::stringstream list(argv[++i]);
+      for (std::string path; std::getline(list, path, ',');) {
+        if (!path.empty()) options.other_rigs.push_back(path);
+      }
+    }
     else if (a == "--seed" && has_value) options.seed = static_cast<unsigned>(std::stoul(argv[++i]));
     else if (a == "--pairings" && has_value) options.pairings = std::stoi(argv[++i]);
     else if (a == "--threads" && has_value) threads = std::stoi(argv[++i]);

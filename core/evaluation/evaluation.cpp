@@ -16,7 +16,9 @@
 #include "core/evaluation/adain_baseline.h"
 #include "core/evaluation/eval_pictures.h"
 #include "core/evaluation/posture_classifier.h"
+#include "core/evaluation/other_rigs.h"
 #include "core/evaluation/proportions.h"
+#include "core/motion/rest_pose.h"
 #include "core/stylize/prepared_motion.h"
 
 namespace motionstyle {
@@ -57,6 +59,7 @@ struct Expectation {
   std::optional<RootTrajectory> path;
   const ContactLabels* contacts = nullptr;  // nullptr: f_delta of the output's own hip.
   std::string style;
+  const JointNameMap* names = nullptr;  // The output's rig's names, when not the capture's.
 };
 
 RootTrajectory path_of(const HipVelocity& hip, const RootTrajectory& start, double speed = 1.0) {
@@ -104,7 +107,8 @@ class Table {
   }
 
   void measure(int index, const Clip& output, const Expectation& expect) {
-    auto a = analyse_clip(output);
+    const JointNameMap names = expect.names ? *expect.names : JointNameMap{};
+    auto a = analyse_clip(output, names);
     if (!a.ok()) return;
     EvaluationRow& r = rows_[index];
     const ClipAnalysis& m = a.value();
@@ -119,7 +123,7 @@ class Table {
       }
     }
     // Prepared once for the engine's judges: f_delta's contacts and the classifier.
-    auto prepared = stylizer_.prepare({output, {}});
+    auto prepared = stylizer_.prepare({output, names});
     const ContactLabels from_hip = prepared.ok() ? stylizer_.hip_contacts(*prepared.value()) : ContactLabels{};
     if (expect.contacts) {
       const int requested_touch_downs = count_touch_downs(*expect.contacts);
@@ -352,6 +356,24 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
                                  table.kind_row(v.name, kContent, EvaluationRow::Section::kProportions));
   }
 
+  // ... and on rigs of other rest poses and names: {Ours, Content unchanged} per rig.
+  std::vector<OtherRig> other_rigs;
+  std::vector<std::pair<int, int>> rig_rows;
+  for (const std::string& path : options.other_rigs) {
+    auto rig = load_other_rig(path);
+    if (!rig.ok()) return rig.status();
+    other_rigs.push_back(std::move(rig).value());
+    const std::string name = "Rig " + other_rigs.back().name;
+    rig_rows.emplace_back(table.kind_row(name, kOurs, EvaluationRow::Section::kProportions),
+                          table.kind_row(name, kContent, EvaluationRow::Section::kProportions));
+  }
+  std::optional<ModelRestPose> capture_rest;
+  if (!other_rigs.empty() && !validation.empty()) {
+    auto rest = model_rest_pose(validation.front().clip);
+    if (!rest.ok()) return rest.status();
+    capture_rest = std::move(rest).value();
+  }
+
   double data_skating = 0;
   const int batch_pairs = std::max(1, options.requests_per_batch / 8);
   for (size_t first = 0; first < pairs.size(); first += batch_pairs) {
@@ -422,6 +444,23 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
         // The content as it is, judged against its own style: how well the judges know real
         // clips of these proportions.
         table.measure(proportion_rows[v].second, m.clip, {m.analysis.root, &m.analysis.contacts, c.style});
+      }
+      for (size_t k = 0; k < other_rigs.size(); ++k) {
+        const OtherRig& rig = other_rigs[k];
+        auto content_clip = retarget_clip(c.clip, rig.skeleton, rig.names, *capture_rest);
+        auto style_clip = retarget_clip(s.clip, rig.skeleton, rig.names, *capture_rest);
+        if (!content_clip.ok() || !style_clip.ok()) {
+          return Status::Error(rig.name + ": " + (content_clip.ok() ? style_clip : content_clip).message());
+        }
+        auto a = analyse_clip(content_clip.value(), rig.names);
+        if (!a.ok()) return Status::Error(rig.name + " clip: " + a.message());
+        made.push_back({std::move(content_clip).value(), std::move(a.value()), c.style, c.content, c.name});
+        const EvalClip& m = made.back();
+        const Expectation e{m.analysis.root, &m.analysis.contacts, s.style, &rig.names};
+        requests.push_back({{m.clip, rig.names}, {MotionInput{style_clip.value(), rig.names}, ""}, std::nullopt,
+                            std::nullopt, {1, 0, 0}, 1});
+        planned.push_back({rig_rows[k].first, e});
+        table.measure(rig_rows[k].second, m.clip, {m.analysis.root, &m.analysis.contacts, c.style, &rig.names});
       }
       if (!stands) {
         Clip back = time_reversed(c.clip);

@@ -37,6 +37,9 @@ struct EvaluationOptions {
   // Only validation clips whose names start with these are contents, and style clips: one
   // capture set's (e.g. "dataset-1_") of a data set of several. Empty: every clip.
   std::string content_prefix, style_prefix;
+  // Clip files (BVH or glTF) of other rigs: the style experiment is repeated with every content
+  // and style clip retargeted onto each (other_rigs.h).
+  std::vector<std::string> other_rigs;
 };
 
 // One row of the table; sums until finish().

@@ -6,6 +6,7 @@
 #include "core/motion/gltf.h"
 #include "core/motion/motion_import.h"
 #include "core/motion/text_file.h"
+#include "core/stylize/prepared_motion.h"
 #include "core/motion/rest_pose.h"
 #include "stylizer_test_support.h"
 
@@ -206,6 +207,46 @@ TEST(OtherRigs, ABlenderMetarigWalkKeepsItsContactsFloorAndPath) {
     const PoseSequence a = decode_poses(rig.clip), b = decode_poses(out);
     for (int f = 0; f < out.frames; f += 10) {
       EXPECT_NEAR(std::fabs(dot(a.rotation(f, finger), b.rotation(f, finger))), 1.0, 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace motionstyle::testing
+
+namespace motionstyle::testing {
+namespace {
+
+// A capture walk retargeted onto a rig of another rest pose reads, as the engine prepares it,
+// as the capture itself: the trunk and arms exactly (Rigify's spine rests leaning 15 degrees,
+// which read off the rig's bones put every joint above the hips 3.9 cm off), the legs on the
+// rig's own hip joints (its hips are wider or narrower, and the feet must stay on its floor).
+TEST(OtherRigs, ACaptureWalkRetargetedOntoARigIsPreparedAsTheCapture) {
+  const Clip walk = load_sample("dataset-2_walk_normal_001");
+  const auto prepared_walk = bundled_stylizer().prepare({walk, {}}).value();
+  for (const char* file : {"tests/data/blender_metarig/metarig_walk.bvh", "tests/data/cmu/131_01.bvh"}) {
+    SCOPED_TRACE(file);
+    const ImportedClip rig = read_rig_clip(file);
+    const Clip on_rig = retarget_clip(walk, rig.clip.skeleton, rig.names, capture_rest_pose()).value();
+    const auto prepared = bundled_stylizer().prepare({on_rig, rig.names}).value();
+    const PoseFeatures& a = prepared_walk->analysis.features;
+    const PoseFeatures& b = prepared->analysis.features;
+    ASSERT_EQ(a.frames, b.frames);
+    const auto& names = feature_joint_names();
+    for (size_t j = 0; j < names.size(); ++j) {
+      double position = 0, rotation = 0;
+      for (int f = 0; f < a.frames; ++f) {
+        const size_t at = (static_cast<size_t>(f) * names.size() + j) * kFeaturesPerJoint;
+        for (int k = 0; k < 3; ++k) position += std::fabs(a.values[at + k] - b.values[at + k]) / 3;
+        for (int k = 6; k < 12; ++k) rotation += std::fabs(a.values[at + k] - b.values[at + k]) / 6;
+      }
+      position /= a.frames;
+      rotation /= a.frames;
+      SCOPED_TRACE(names[j]);
+      const bool leg = names[j].find("Leg") != std::string::npos || names[j].rfind("Foot", 0) == 0 ||
+                       names[j].rfind("Toes", 0) == 0;
+      EXPECT_LT(position, leg ? 4.5 : 0.05);  // cm; measured 1.7-3.9 on the legs.
+      EXPECT_LT(rotation, leg ? 0.04 : 0.002);
     }
   }
 }
