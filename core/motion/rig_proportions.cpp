@@ -60,10 +60,12 @@ void relay_on_proportions(GlobalPoses* poses, const Skeleton& skeleton, const st
       // The trunk and arms as the turned rotations put them: the body frame that turns the hips
       // and trunk (rest_pose.h) leaves a rig's own lean of its spine at rest (Rigify's, 15
       // degrees) out of the rotations, and positions along the rig's bones would read it as a
-      // posture. The legs stay on the rig's own hips and bones: moving them would move the feet
-      // off the floor the rig puts them on.
-      const bool leg = names[s].rfind("UpperLeg", 0) == 0 || names[s].rfind("LowerLeg", 0) == 0 ||
-                       names[s].rfind("Foot", 0) == 0 || names[s].rfind("Toes", 0) == 0;
+      // posture. The thighs too start where the capture's hips put them (a rig's hips wider
+      // than the capture's would read as a wider stance; the answer's legs go back onto the
+      // rig's own hip joints, reconstruct.h), and the legs hang from there along the rig's own
+      // bones, which keep its feet on its floor.
+      const bool leg = names[s].rfind("LowerLeg", 0) == 0 || names[s].rfind("Foot", 0) == 0 ||
+                       names[s].rfind("Toes", 0) == 0;
       const bool no_length = own.length[s] * position_scale <= kShortestBone && model.length[s] > kShortestBone;
       as_model[s] = own.parent_slot[s] >= 0 && own.parent_slot[s] == model.parent_slot[s] && (!leg || no_length);
     }

@@ -1,5 +1,6 @@
 #include "core/stylize/prepared_motion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -78,6 +79,11 @@ Result<std::shared_ptr<const PreparedMotion>> prepare_motion(const Clip& clip, c
 
   RigReading rig{std::move(retarget)};
   set_floor_shifts(analysis.value(), scale, &rig);
+  const auto& joint_names = feature_joint_names();
+  for (int side = 0; side < 2; ++side) {
+    const auto thigh = std::find(joint_names.begin(), joint_names.end(), side == 0 ? "UpperLeg_L" : "UpperLeg_R");
+    rig.model_thigh_offset[side] = scaling.proportions->offset[thigh - joint_names.begin()];
+  }
   auto motion = std::make_shared<PreparedMotion>(PreparedMotion{std::move(analysis.value()), names, scale,
                                                                 scaling.proportions, std::move(rig), {}, {},
                                                                 WindowPlan(0, window, overlap)});

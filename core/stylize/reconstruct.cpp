@@ -1,6 +1,7 @@
 #include "core/stylize/reconstruct.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/motion/features.h"
@@ -192,19 +193,6 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
   if (rig && !rig->retarget.identity) set_feet_on_input_floors(input, *rig, frames, &tracked);
   std::vector<int> aim_child;
   const std::vector<int> aim = leg_aim_children(skeleton, names, &aim_child);
-  if (planted) {
-    lock_planted_feet(&tracked, frames, *planted, foot_lengths(skeleton, aim, aim_child, position_scale),
-                      pin_every_stance);
-  }
-  // An in-place cycle's answer goes back onto its belt, its feet pinned on the ground sliding
-  // with it as the input's do.
-  const Vec3& belt = input.treadmill_belt;
-  if (belt.x != 0 || belt.z != 0) {
-    for (int f = 0; f < frames; ++f) {
-      root.positions[f] += belt * static_cast<double>(f);
-      for (int s = 0; s < tracked_joints; ++s) tracked[static_cast<size_t>(f) * tracked_joints + s] += belt * static_cast<double>(f);
-    }
-  }
   // For each thigh (hip joint) of the skeleton: the ankle's feature slot and joint, or -1.
   std::vector<int> thigh_ankle(skeleton.joint_count(), -1), thigh_ankle_joint(skeleton.joint_count(), -1);
   for (int j = 0; j < skeleton.joint_count(); ++j) {
@@ -217,6 +205,19 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
   const auto tracked_at = [&](int f, int slot) {
     return tracked[static_cast<size_t>(f) * tracked_joints + slot] * to_input_units;
   };
+  // A rig of another rest pose was read with its thighs where the capture's hips put them
+  // (rig_proportions.h); its legs hang from its own hip joints, so each leg's decoded joints are
+  // moved across by the difference between the two as the hips are posed (on the ground plane:
+  // the floors are set above), before the feet are pinned, so that a pinned foot stays still.
+  const bool own_hips = rig && !rig->retarget.identity;
+  std::vector<int> leg_side(tracked_joints, -1);
+  for (int s = 0; s < tracked_joints; ++s) {
+    const std::string& name = feature_joint_names()[s];
+    const bool leg = name.rfind("UpperLeg", 0) == 0 || name.rfind("LowerLeg", 0) == 0 ||
+                     name.rfind("Foot", 0) == 0 || name.rfind("Toes", 0) == 0;
+    if (leg) leg_side[s] = name.back() == 'R' ? 1 : 0;
+  }
+  std::array<Vec3, 2> leg_shift{};
 
   // The input's own local transforms are the template: unknown joints and offsets stay as they are.
   PoseSequence poses = decode_poses(input.clip);
@@ -255,6 +256,14 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
       } else {
         world_position[j] = parent_position + rotate(parent_rotation, poses.translation(f, j));
       }
+      if (own_hips && slots[j] >= 0 && leg_side[slots[j]] >= 0 &&
+          feature_joint_names()[slots[j]].rfind("UpperLeg", 0) == 0) {
+        const int side = leg_side[slots[j]];
+        const Quat model_hips = world_rotation[hips] * rig->retarget.to_model[slots[hips]];
+        const Vec3 model_thigh = world_position[hips] + rotate(model_hips, rig->model_thigh_offset[side]) * to_input_units;
+        const Vec3 across = world_position[j] - model_thigh;
+        leg_shift[side] = {across.x, 0, across.z};
+      }
       if (aim[j] >= 0) {
         // Legs follow the decoded joint positions, which carry the contacts more faithfully
         // than the chain of decoded rotations: turn the bone onto its child's position. With
@@ -271,6 +280,29 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
       }
     }
   };
+  if (own_hips) {
+    // The hips and trunk alone place the thighs, whatever the legs' targets: a first pass finds
+    // each frame's shift.
+    for (int f = 0; f < frames; ++f) {
+      pose_frame(f, 0.0);
+      for (int slot = 0; slot < tracked_joints; ++slot) {
+        if (leg_side[slot] >= 0) tracked[static_cast<size_t>(f) * tracked_joints + slot] += leg_shift[leg_side[slot]] * position_scale;
+      }
+    }
+  }
+  if (planted) {
+    lock_planted_feet(&tracked, frames, *planted, foot_lengths(skeleton, aim, aim_child, position_scale),
+                      pin_every_stance);
+  }
+  // An in-place cycle's answer goes back onto its belt, its feet pinned on the ground sliding
+  // with it as the input's do.
+  const Vec3& belt = input.treadmill_belt;
+  if (belt.x != 0 || belt.z != 0) {
+    for (int f = 0; f < frames; ++f) {
+      root.positions[f] += belt * static_cast<double>(f);
+      for (int s = 0; s < tracked_joints; ++s) tracked[static_cast<size_t>(f) * tracked_joints + s] += belt * static_cast<double>(f);
+    }
+  }
   std::vector<double> drop(static_cast<size_t>(frames), 0.0);
   if (planted) {
     // A pinned ankle can lie a little beyond the leg's reach (the decoded hips are a little

@@ -2,6 +2,7 @@
 // into a clip on the input's own skeleton, channel layout and frame rate.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "core/motion/analysis.h"
@@ -15,6 +16,10 @@ struct RigReading {
   // (model cm): moved onto the capture's bone lengths, a foot can rest pitched otherwise. Used
   // with a retarget, where the answer's feet are set on the rig's floors.
   double ankle_floor_shift = 0, toe_floor_shift = 0;
+  // The capture skeleton's thighs ({left, right}) from its hips at rest (model cm, the hips'
+  // frame): where a rig read with a retarget had its thighs put (rig_proportions.h), and what
+  // the answer's legs are moved back from, onto the rig's own hip joints.
+  std::array<Vec3, 2> model_thigh_offset{};
 };
 
 // What the manifold decoder produced for a whole clip, blended over its windows.

@@ -245,7 +245,7 @@ TEST(OtherRigs, ACaptureWalkRetargetedOntoARigIsPreparedAsTheCapture) {
       SCOPED_TRACE(names[j]);
       const bool leg = names[j].find("Leg") != std::string::npos || names[j].rfind("Foot", 0) == 0 ||
                        names[j].rfind("Toes", 0) == 0;
-      EXPECT_LT(position, leg ? 4.5 : 0.05);  // cm; measured 1.7-3.9 on the legs.
+      EXPECT_LT(position, leg ? 4.5 : 0.05);  // cm
       EXPECT_LT(rotation, leg ? 0.04 : 0.002);
     }
   }
