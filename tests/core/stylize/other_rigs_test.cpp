@@ -218,9 +218,9 @@ namespace motionstyle::testing {
 namespace {
 
 // A capture walk retargeted onto a rig of another rest pose reads, as the engine prepares it,
-// as the capture itself: the trunk and arms exactly (Rigify's spine rests leaning 15 degrees,
-// which read off the rig's bones put every joint above the hips 3.9 cm off), the legs on the
-// rig's own hip joints (its hips are wider or narrower, and the feet must stay on its floor).
+// as the capture itself: read off the rig's bones, Rigify's spine (resting 15 degrees over) put
+// every joint above the hips 3.9 cm off, and its wider hips every leg joint 1.7-1.9 cm (CMU's
+// 3.9); the posture judge read the retargeted capture as its own style in 0 of 12 clips.
 TEST(OtherRigs, ACaptureWalkRetargetedOntoARigIsPreparedAsTheCapture) {
   const Clip walk = load_sample("dataset-2_walk_normal_001");
   const auto prepared_walk = bundled_stylizer().prepare({walk, {}}).value();
@@ -243,10 +243,8 @@ TEST(OtherRigs, ACaptureWalkRetargetedOntoARigIsPreparedAsTheCapture) {
       position /= a.frames;
       rotation /= a.frames;
       SCOPED_TRACE(names[j]);
-      const bool leg = names[j].find("Leg") != std::string::npos || names[j].rfind("Foot", 0) == 0 ||
-                       names[j].rfind("Toes", 0) == 0;
-      EXPECT_LT(position, leg ? 4.5 : 0.05);  // cm
-      EXPECT_LT(rotation, leg ? 0.04 : 0.002);
+      EXPECT_LT(position, 0.05);  // cm
+      EXPECT_LT(rotation, 0.002);
     }
   }
 }
