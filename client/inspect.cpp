@@ -13,6 +13,7 @@
 #include "core/motion/bvh.h"
 #include "core/motion/gltf.h"
 #include "core/motion/kinematics.h"
+#include "core/motion/loop.h"
 #include "core/motion/treadmill.h"
 
 namespace motionstyle {
@@ -92,6 +93,11 @@ InspectReport inspect_clip(const std::string& file, const Clip& clip, const Join
     carry_along(&walked, -*belt * clip.frame_time);
   }
   report.hip = compute_hip_velocity(walked, body, compute_root_trajectory(walked, body, clip.frame_time));
+  if (const auto cycle = find_loop(clip, names)) {
+    report.loop_frames = cycle->frames;
+    const double seconds = clip.frames * clip.frame_time;
+    report.restyled_as_loop = seconds >= kShortestLoopSeconds && seconds < kLoopBelowSeconds;
+  }
   report.contacts = detect_contacts(walked, body, clip.frame_time);
   report.hip_height_cm = hip_height(*clip.skeleton, names).value();
   double path = 0;
@@ -127,6 +133,11 @@ std::string report_text(const InspectReport& r) {
                 "  hips travel %.0f cm at %.0f cm/s on average, facing turns %+.0f degrees\n",
                 *r.path_length_cm, *r.mean_speed_cm_s, *r.turn_degrees);
   out += line;
+  if (r.loop_frames) {
+    std::snprintf(line, sizeof line, "  loop: its last pose meets its first (a cycle of %d frames); %s\n", *r.loop_frames,
+                  r.restyled_as_loop ? "restyled as a loop" : "restyled as a clip unless --loop yes (its length)");
+    out += line;
+  }
   if (r.in_place_stride_cm_s) {
     std::snprintf(line, sizeof line,
                   "  in place: the feet stride under the hips at %.0f cm/s, as on a treadmill; read walked off it\n",
@@ -157,6 +168,8 @@ std::string report_json(const InspectReport& r) {
     j["turn_degrees"] = *r.turn_degrees;
     j["mean_speed_cm_s"] = *r.mean_speed_cm_s;
     j["in_place_stride_cm_s"] = r.in_place_stride_cm_s ? nlohmann::json(*r.in_place_stride_cm_s) : nlohmann::json();
+    j["loop"] = r.loop_frames ? nlohmann::json{{"cycle_frames", *r.loop_frames}, {"restyled_as_loop", r.restyled_as_loop}}
+                              : nlohmann::json();
     j["touch_downs"] = {{"left", r.steps_left}, {"right", r.steps_right}};
     nlohmann::json contacts = nlohmann::json::array();
     for (const auto& c : r.contacts) contacts.push_back({c[0], c[1]});

@@ -28,6 +28,10 @@ struct InspectReport {
   // An in-place cycle's belt speed (treadmill.h); the hip velocity and contacts are then read
   // with the clip walked off the belt, as the model reads it.
   std::optional<double> in_place_stride_cm_s;
+  // Its last pose meets its first (loop.h): the cycle's frames, and whether `loop: auto`
+  // restyles it as a loop (its length).
+  std::optional<int> loop_frames;
+  bool restyled_as_loop = false;
   HipVelocity hip;                          // At the clip's own frame rate.
   ContactLabels contacts;                   // Per frame of the clip.
   int steps_left = 0, steps_right = 0;      // Touch-downs.

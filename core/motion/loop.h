@@ -12,6 +12,11 @@
 
 namespace motionstyle {
 
+// A clip that loops is restyled as one by default (`loop: auto`) when it lasts this long:
+// shorter than the model's 2 s window (a game's walk cycle, an idle), and not a twitch.
+constexpr double kShortestLoopSeconds = 0.5;
+constexpr double kLoopBelowSeconds = 2.0;
+
 // One cycle of a looping clip.
 struct LoopCycle {
   int frames = 0;                   // Frames of one cycle: the clip's, less a last frame that repeats the first.

@@ -13,6 +13,7 @@
 #include "core/metrics/contact_metrics.h"
 #include "core/motion/clip.h"
 #include "core/motion/contacts.h"
+#include "core/motion/loop.h"
 #include "core/motion/skeleton.h"
 #include "core/motion/status.h"
 #include "core/nn/precision.h"
@@ -29,12 +30,9 @@ struct StyleFactors {
 };
 
 // Whether a content is restyled as a loop (core/motion/loop.h): kAuto when its last pose meets
-// its first and it lasts kShortestLoopSeconds to kLoopBelowSeconds (shorter than the model's
-// window: a game's walk cycle, an idle). Never with a hip_from or trajectory clip, whose
-// frames must line up with the content's.
+// its first and it lasts kShortestLoopSeconds to kLoopBelowSeconds (loop.h). Never with a
+// hip_from or trajectory clip, whose frames must line up with the content's.
 enum class LoopMode { kAuto, kLoop, kNotLoop };
-constexpr double kShortestLoopSeconds = 0.5;
-constexpr double kLoopBelowSeconds = 2.0;
 
 // A motion as the engine takes it: a clip and, for rigs whose joints are named otherwise, the
 // model-to-rig name map.

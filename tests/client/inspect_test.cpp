@@ -53,6 +53,26 @@ TEST(Inspect, TextSummarisesPathAndSteps) {
   EXPECT_NE(report_text(report).find("touch-downs"), std::string::npos);
 }
 
+// A game's walk loop in place: the loop and the belt are found, and the contacts read off it.
+TEST(Inspect, AGameLoopInPlaceIsReadAsALoopOnATreadmill) {
+  const InspectReport report = inspect_clip("loop.bvh", testing::game_walk_loop(true), {});
+  ASSERT_TRUE(report.loop_frames.has_value());
+  EXPECT_TRUE(report.restyled_as_loop);
+  ASSERT_TRUE(report.in_place_stride_cm_s.has_value());
+  EXPECT_GT(*report.in_place_stride_cm_s, 80.0);
+  EXPECT_GE(report.steps_left + report.steps_right, 1);
+  const std::string text = report_text(report);
+  EXPECT_NE(text.find("loop: its last pose meets its first"), std::string::npos) << text;
+  EXPECT_NE(text.find("in place: the feet stride"), std::string::npos) << text;
+  const nlohmann::json j = nlohmann::json::parse(report_json(report));
+  EXPECT_TRUE(j["loop"]["restyled_as_loop"].get<bool>());
+  EXPECT_GT(j["in_place_stride_cm_s"].get<double>(), 80.0);
+  // A walk that travels is neither.
+  const InspectReport walk = inspect_clip("walk.bvh", testing::load_sample("dataset-2_walk_normal_001"), {});
+  EXPECT_FALSE(walk.loop_frames.has_value());
+  EXPECT_FALSE(walk.in_place_stride_cm_s.has_value());
+}
+
 TEST(HipContactSvg, DrawsBothCurvesAndOneBarPerContact) {
   const Clip clip = testing::load_sample("dataset-2_run_active_003");
   const InspectReport report = inspect_clip("run.bvh", clip, {});
