@@ -367,12 +367,6 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     rig_rows.emplace_back(table.kind_row(name, kOurs, EvaluationRow::Section::kProportions),
                           table.kind_row(name, kContent, EvaluationRow::Section::kProportions));
   }
-  std::optional<ModelRestPose> capture_rest;
-  if (!other_rigs.empty() && !validation.empty()) {
-    auto rest = model_rest_pose(validation.front().clip);
-    if (!rest.ok()) return rest.status();
-    capture_rest = std::move(rest).value();
-  }
 
   double data_skating = 0;
   const int batch_pairs = std::max(1, options.requests_per_batch / 8);
@@ -447,8 +441,9 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
       }
       for (size_t k = 0; k < other_rigs.size(); ++k) {
         const OtherRig& rig = other_rigs[k];
-        auto content_clip = retarget_clip(c.clip, rig.skeleton, rig.names, *capture_rest);
-        auto style_clip = retarget_clip(s.clip, rig.skeleton, rig.names, *capture_rest);
+        // Through the engine's own rest pose, so that the engine reads the clip back as it was.
+        auto content_clip = retarget_clip(c.clip, rig.skeleton, rig.names, stylizer.rest_pose());
+        auto style_clip = retarget_clip(s.clip, rig.skeleton, rig.names, stylizer.rest_pose());
         if (!content_clip.ok() || !style_clip.ok()) {
           return Status::Error(rig.name + ": " + (content_clip.ok() ? style_clip : content_clip).message());
         }

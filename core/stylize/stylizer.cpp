@@ -256,6 +256,8 @@ std::vector<ModelDescription> Stylizer::models() const {
 }
 
 const std::vector<std::string>& Stylizer::style_labels() const { return impl_->bundle->styles(); }
+
+const ModelRestPose& Stylizer::rest_pose() const { return *impl_->scaling.rest_pose; }
 int Stylizer::window() const { return impl_->bundle->window(); }
 int Stylizer::windows_for(int frames) const {
   return WindowPlan(frames, impl_->bundle->window(), impl_->options.overlap).count();

@@ -14,6 +14,7 @@
 #include "core/motion/clip.h"
 #include "core/motion/contacts.h"
 #include "core/motion/loop.h"
+#include "core/motion/rest_pose.h"
 #include "core/motion/skeleton.h"
 #include "core/motion/status.h"
 #include "core/nn/precision.h"
@@ -200,6 +201,8 @@ class Stylizer {
   std::vector<ModelDescription> models() const;
   // The style classifier's labels.
   const std::vector<std::string>& style_labels() const;
+  // The capture skeleton's rest pose that other rigs are retargeted through (rest_pose.h).
+  const ModelRestPose& rest_pose() const;
   int window() const;
   // How many windows a clip of `frames` frames (at 30 fps) is cut into.
   int windows_for(int frames) const;
