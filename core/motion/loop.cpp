@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/motion/body_joints.h"
 #include "core/motion/kinematics.h"
@@ -14,6 +15,8 @@ namespace {
 // meets its first; within the smaller one it is the first pose again.
 constexpr double kLoopCloses = 0.04;
 constexpr double kLoopRepeats = 0.005;
+// ... or within this many of the clip's median frame-to-frame changes.
+constexpr double kLoopStepsClose = 1.5;
 
 // The top-most joint with position channels: the one that carries the body's travel.
 int travelling_joint(const Skeleton& skeleton) {
@@ -52,19 +55,30 @@ std::optional<LoopCycle> find_loop(const Clip& clip, const JointNameMap& names, 
   const GlobalPoses poses = forward_kinematics(clip);
   const int hips = body.value().hips, last = clip.frames - 1;
   // Over the body: the hips and what hangs from them (not a static scene root above them).
-  double distance = 0;
-  int counted = 0;
+  std::vector<int> body_joints;
   for (int j = 0; j < poses.joints; ++j) {
     int a = j;
     while (a >= 0 && a != hips) a = clip.skeleton->joint(a).parent;
-    if (a != hips) continue;
-    distance += length((poses.position(last, j) - poses.position(last, hips)) -
-                       (poses.position(0, j) - poses.position(0, hips)));
-    ++counted;
+    if (a == hips) body_joints.push_back(j);
   }
-  distance /= std::max(1, counted);
+  // Mean joint distance between two frames' poses, about the hips.
+  const auto pose_distance = [&](int f, int g) {
+    double sum = 0;
+    for (const int j : body_joints) {
+      sum += length((poses.position(f, j) - poses.position(f, hips)) - (poses.position(g, j) - poses.position(g, hips)));
+    }
+    return sum / std::max<size_t>(1, body_joints.size());
+  };
+  const double distance = pose_distance(last, 0);
+  // A loop cut one frame short of its first pose is a frame's move away from it: a run's is
+  // larger than a walk's, so the ends meet within the clip's own typical frame-to-frame change
+  // too (Xbot's 0.71 s run: 6 cm).
+  std::vector<double> steps;
+  for (int f = 1; f < clip.frames; ++f) steps.push_back(pose_distance(f, f - 1));
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  const double tolerance = std::max(kLoopCloses * legs.value(), kLoopStepsClose * steps[steps.size() / 2]);
   const double height_change = std::fabs(poses.position(last, hips).y - poses.position(0, hips).y);
-  const bool closes = distance <= kLoopCloses * legs.value() && height_change <= kLoopCloses * legs.value();
+  const bool closes = distance <= tolerance && height_change <= tolerance;
   if (!closes && !even_if_open) return std::nullopt;
 
   LoopCycle cycle;

@@ -10,8 +10,8 @@ namespace {
 
 // One stride of a real walk, cut where the pose comes back nearest to where it began, and its
 // last frame a copy of its first moved on by the stride (as game loops are cut).
-Clip walk_cycle() {
-  const Clip walk = testing::load_sample("dataset-2_walk_normal_001");
+Clip walk_cycle(const char* sample = "dataset-2_walk_normal_001", int start = 60, int shortest = 20, int longest = 45) {
+  const Clip walk = testing::load_sample(sample);
   const GlobalPoses poses = forward_kinematics(walk);
   const int hips = walk.skeleton->find("Hips");
   const auto distance = [&](int a, int b) {
@@ -22,14 +22,28 @@ Clip walk_cycle() {
     return sum / (poses.joints - hips);
   };
   int best_end = 0;
-  const int start = 60;
-  for (int end = start + 20; end < start + 45; ++end) {
+  for (int end = start + shortest; end < start + longest; ++end) {
     if (best_end == 0 || distance(start, end) < distance(start, best_end)) best_end = end;
   }
   Clip cycle = walk;
   cycle.frames = best_end - start + 1;
   cycle.values.assign(walk.frame(start), walk.frame(best_end + 1));
   return cycle;
+}
+
+// A run's cycle cut one frame short of its first pose, as a game's run loop is (Xbot's 0.71 s
+// run): a run's frame-to-frame change (6 cm) is past the 4% of the hip height that a walk's
+// ends meet within, so its ends meet within the clip's own frame-to-frame change too.
+TEST(Loop, ARunCycleCutAFrameShortLoopsAndHalfACycleDoesNot) {
+  Clip cycle = walk_cycle("dataset-2_run_active_003", 30, 15, 30);
+  cycle.frames -= 1;  // The last frame, the first pose again, left off.
+  cycle.values.resize(static_cast<size_t>(cycle.frames) * cycle.stride());
+  ASSERT_LT(cycle.frames * cycle.frame_time, 1.0);
+  EXPECT_TRUE(find_loop(cycle).has_value());
+  Clip half = cycle;
+  half.frames = cycle.frames / 2;
+  half.values.resize(static_cast<size_t>(half.frames) * half.stride());
+  EXPECT_FALSE(find_loop(half).has_value());
 }
 
 TEST(Loop, AWalkCycleLoopsAndAWalkDoesNot) {
