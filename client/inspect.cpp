@@ -88,10 +88,7 @@ InspectReport inspect_clip(const std::string& file, const Clip& clip, const Join
   const GlobalPoses poses = forward_kinematics(clip);
   const RootTrajectory root = compute_root_trajectory(poses, body, clip.frame_time);
   GlobalPoses walked = poses;
-  if (const auto belt = treadmill_belt(poses, body, clip.frame_time)) {
-    report.in_place_stride_cm_s = length(*belt);
-    carry_along(&walked, -*belt * clip.frame_time);
-  }
+  if (const auto belt = walk_off_treadmill(&walked, body, clip.frame_time)) report.in_place_stride_cm_s = length(*belt);
   report.hip = compute_hip_velocity(walked, body, compute_root_trajectory(walked, body, clip.frame_time));
   if (const auto cycle = find_loop(clip, names)) {
     report.loop_frames = cycle->frames;

@@ -77,29 +77,12 @@ Result<MotionFileOptions> motion_file_options(Arguments& a) {
   return options;
 }
 
-bool is_gltf_path(const std::string& path) { return ends_with(path, ".glb") || ends_with(path, ".gltf"); }
-
 Result<json> motion_body(const std::string& path, const json& joint_map) {
   auto bytes = read_text_file(path);
   if (!bytes.ok()) return bytes.status();
   json motion = is_gltf_path(path) ? json{{"gltf", base64_encode(bytes.value())}} : json{{"bvh", std::move(bytes).value()}};
   if (joint_map.is_object()) motion["joint_map"] = joint_map;
   return motion;
-}
-
-Result<Clip> read_clip_file(const std::string& path, std::shared_ptr<const GltfSource>* source,
-                            const GltfAnimationChoice& animation) {
-  auto bytes = read_text_file(path);
-  if (!bytes.ok()) return bytes.status();
-  if (!is_gltf_path(path)) {
-    auto bvh = parse_bvh(bytes.value());
-    if (!bvh.ok()) return Status::Error(path + ": " + bvh.message());
-    return bvh;
-  }
-  auto gltf = parse_gltf(bytes.value(), {}, animation);
-  if (!gltf.ok()) return Status::Error(path + ": " + gltf.message());
-  if (source) *source = gltf.value().source;
-  return std::move(gltf.value().clip);
 }
 
 Result<LocalMotion> read_local_motion(const std::string& path, const MotionFileOptions& options) {

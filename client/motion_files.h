@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "core/motion/clip_file.h"
 #include "core/motion/gltf.h"
 #include "core/motion/motion_import.h"
 #include "core/stylize/stylizer.h"
@@ -31,12 +32,6 @@ struct MotionFileOptions {
 // Reads --up-axis, --units, --rig, --channels, --joint-map and --animation; the error when one is
 // not valid.
 Result<MotionFileOptions> motion_file_options(Arguments& a);
-
-bool is_gltf_path(const std::string& path);
-
-// A BVH or glTF file as it is (the glTF's rig and `animation` of it); errors start with the path.
-Result<Clip> read_clip_file(const std::string& path, std::shared_ptr<const GltfSource>* gltf = nullptr,
-                            const GltfAnimationChoice& animation = {});
 
 // A clip file as a Motion object ({"bvh"} or {"gltf"}), with the rig's joint map (an object, or
 // null for none).

@@ -9,6 +9,7 @@ add_library(motionstyle_motion
   motion/bvh_writer.cpp
   motion/channel_layout.cpp
   motion/clip.cpp
+  motion/clip_file.cpp
   motion/contacts.cpp
   motion/feature_mirror.cpp
   motion/features.cpp

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include "core/motion/resample.h"
+
 namespace motionstyle {
 namespace {
 
@@ -59,7 +61,7 @@ double ContactChangeCounts::recall() const {
 }
 
 int contact_change_tolerance(double frame_time) {
-  return std::max(1, static_cast<int>(std::lround(kContactChangeTolerance / 30.0 / frame_time)));
+  return std::max(1, static_cast<int>(std::lround(kContactChangeTolerance * kModelFrameTime / frame_time)));
 }
 
 ContactChangeCounts count_contact_changes(const ContactLabels& predicted, const ContactLabels& truth,

@@ -46,9 +46,8 @@ Result<ClipAnalysis> analyse_clip(const Clip& clip, const JointNameMap& names,
   auto poses = model_view_poses(a.clip, names, position_scale, model_proportions, retarget);
   if (!poses.ok()) return poses.status();
   a.poses = std::move(poses).value();
-  if (const auto belt = treadmill_belt(a.poses, a.body, a.clip.frame_time)) {
+  if (const auto belt = walk_off_treadmill(&a.poses, a.body, a.clip.frame_time)) {
     a.treadmill_belt = *belt * a.clip.frame_time;
-    carry_along(&a.poses, -a.treadmill_belt);
   }
   a.root = compute_root_trajectory(a.poses, a.body, a.clip.frame_time);
   a.hip = compute_hip_velocity(a.poses, a.body, a.root);

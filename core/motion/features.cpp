@@ -16,6 +16,18 @@ const std::vector<std::string>& feature_joint_names() {
   return kNames;
 }
 
+int feature_slot(const std::string& name) {
+  const auto& names = feature_joint_names();
+  return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+bool is_leg_joint(const std::string& name) {
+  for (const char* part : {"UpperLeg", "LowerLeg", "Foot", "Toes"}) {
+    if (name.rfind(part, 0) == 0) return true;
+  }
+  return false;
+}
+
 PoseFeatures compute_pose_features(const GlobalPoses& poses, const RootTrajectory& root,
                                    const std::vector<int>& joints) {
   PoseFeatures out;

@@ -17,6 +17,12 @@ constexpr int kFeaturesPerJoint = 12;
 // (joint_Root), whose place is taken by the root trajectory.
 const std::vector<std::string>& feature_joint_names();
 
+// A feature joint's index in feature_joint_names() (its size for a name that is not one).
+int feature_slot(const std::string& name);
+
+// Whether a feature joint is one of a leg's: UpperLeg, LowerLeg, Foot or Toes of either side.
+bool is_leg_joint(const std::string& name);
+
 // frames x dimension floats, row-major.
 struct PoseFeatures {
   int frames = 0;

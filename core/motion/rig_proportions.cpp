@@ -64,8 +64,7 @@ void relay_on_proportions(GlobalPoses* poses, const Skeleton& skeleton, const st
       // than the capture's would read as a wider stance; the answer's legs go back onto the
       // rig's own hip joints, reconstruct.h), and the legs hang from there along the rig's own
       // bones, which keep its feet on its floor.
-      const bool leg = names[s].rfind("LowerLeg", 0) == 0 || names[s].rfind("Foot", 0) == 0 ||
-                       names[s].rfind("Toes", 0) == 0;
+      const bool leg = is_leg_joint(names[s]) && names[s].rfind("UpperLeg", 0) != 0;
       const bool no_length = own.length[s] * position_scale <= kShortestBone && model.length[s] > kShortestBone;
       as_model[s] = own.parent_slot[s] >= 0 && own.parent_slot[s] == model.parent_slot[s] && (!leg || no_length);
     }

@@ -71,4 +71,10 @@ void carry_along(GlobalPoses* poses, const Vec3& per_frame) {
   }
 }
 
+std::optional<Vec3> walk_off_treadmill(GlobalPoses* poses, const BodyJoints& body, double frame_time) {
+  const auto belt = treadmill_belt(*poses, body, frame_time);
+  if (belt) carry_along(poses, -*belt * frame_time);
+  return belt;
+}
+
 }  // namespace motionstyle

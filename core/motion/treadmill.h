@@ -25,4 +25,8 @@ std::optional<Vec3> treadmill_belt(const GlobalPoses& poses, const BodyJoints& b
 // frame, the body walks off the belt; with plus, back onto it.
 void carry_along(GlobalPoses* poses, const Vec3& per_frame);
 
+// `poses` (at `frame_time` seconds a frame) walked off their belt when they have one; returns
+// the belt (as treadmill_belt), or none and the poses as they were.
+std::optional<Vec3> walk_off_treadmill(GlobalPoses* poses, const BodyJoints& body, double frame_time);
+
 }  // namespace motionstyle

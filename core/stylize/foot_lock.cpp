@@ -39,11 +39,6 @@ double floor_of(const std::vector<Vec3>& tracked, int frames, int joints, int le
   return floor_height(left_heights, right_heights, ContactThresholds{}.floor_percentile);
 }
 
-int slot_of(const char* joint) {
-  const auto& names = feature_joint_names();
-  return static_cast<int>(std::find(names.begin(), names.end(), joint) - names.begin());
-}
-
 struct Floors {
   double ankle = 0, toe = 0;
 };
@@ -236,7 +231,7 @@ void lift_touches_beside(std::vector<Vec3>* tracked, int frames, int joints, con
 void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted,
                        const std::array<double, 2>& foot_lengths, bool every_stance) {
   const int joints = static_cast<int>(feature_joint_names().size());
-  const int feet[2][2] = {{slot_of("Foot_L"), slot_of("Toes_L")}, {slot_of("Foot_R"), slot_of("Toes_R")}};
+  const int feet[2][2] = {{feature_slot("Foot_L"), feature_slot("Toes_L")}, {feature_slot("Foot_R"), feature_slot("Toes_R")}};
   const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
   double floor = 1e300;
   for (int f = 0; f < frames; ++f) floor = std::min({floor, at(f, feet[0][0]).y, at(f, feet[1][0]).y});

@@ -1,6 +1,5 @@
 #include "core/stylize/prepared_motion.h"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -79,10 +78,8 @@ Result<std::shared_ptr<const PreparedMotion>> prepare_motion(const Clip& clip, c
 
   RigReading rig{std::move(retarget)};
   set_floor_shifts(analysis.value(), scale, &rig);
-  const auto& joint_names = feature_joint_names();
   for (int side = 0; side < 2; ++side) {
-    const auto thigh = std::find(joint_names.begin(), joint_names.end(), side == 0 ? "UpperLeg_L" : "UpperLeg_R");
-    rig.model_thigh_offset[side] = scaling.proportions->offset[thigh - joint_names.begin()];
+    rig.model_thigh_offset[side] = scaling.proportions->offset[feature_slot(side == 0 ? "UpperLeg_L" : "UpperLeg_R")];
   }
   auto motion = std::make_shared<PreparedMotion>(PreparedMotion{std::move(analysis.value()), names, scale,
                                                                 scaling.proportions, std::move(rig), {}, {},
@@ -126,9 +123,7 @@ Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap&
   if (!body.ok()) return body.status();
   auto poses = model_view_poses(clip, names, position_scale, model_proportions, retarget);
   if (!poses.ok()) return poses.status();
-  if (const auto belt = treadmill_belt(poses.value(), body.value(), clip.frame_time)) {
-    carry_along(&poses.value(), -*belt * clip.frame_time);
-  }
+  walk_off_treadmill(&poses.value(), body.value(), clip.frame_time);
   return detect_contacts(poses.value(), body.value(), clip.frame_time);
 }
 

@@ -66,10 +66,6 @@ std::vector<Vec3> tracked_positions(const GeneratedMotion& motion, const RootTra
 std::vector<int> leg_aim_children(const Skeleton& skeleton, const JointNameMap& names, std::vector<int>* child_joint) {
   std::vector<int> aim(skeleton.joint_count(), -1);
   child_joint->assign(skeleton.joint_count(), -1);
-  const auto& feature_names = feature_joint_names();
-  const auto slot = [&](const std::string& name) {
-    return static_cast<int>(std::find(feature_names.begin(), feature_names.end(), name) - feature_names.begin());
-  };
   for (const char* side : {"_L", "_R"}) {
     const std::string chain[] = {std::string("UpperLeg") + side, std::string("LowerLeg") + side,
                                  std::string("Foot") + side, std::string("Toes") + side};
@@ -77,7 +73,7 @@ std::vector<int> leg_aim_children(const Skeleton& skeleton, const JointNameMap& 
       const int j = skeleton.find(names.user_name(chain[i]));
       const int c = skeleton.find(names.user_name(chain[i + 1]));
       if (j < 0 || c < 0 || skeleton.joint(c).parent != j) continue;
-      aim[j] = slot(chain[i + 1]);
+      aim[j] = feature_slot(chain[i + 1]);
       (*child_joint)[j] = c;
     }
   }
@@ -159,19 +155,15 @@ void set_feet_on_input_floors(const ClipAnalysis& input, const RigReading& rig, 
   };
   const auto decoded = [&](int f, int slot) { return (*tracked)[static_cast<size_t>(f) * joints + slot].y; };
   const auto read = [&](int f, int j) { return input.poses.position(f, j).y; };
-  const auto slot = [](const char* name) {
-    const auto& names = feature_joint_names();
-    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
-  };
   const BodyJoints& b = input.body;
   const int input_frames = input.poses.frames;
   const double ankle = floor_of(read, input_frames, b.ankle_left, b.ankle_right, percentile) + rig.ankle_floor_shift -
-                       floor_of(decoded, frames, slot("Foot_L"), slot("Foot_R"), percentile);
+                       floor_of(decoded, frames, feature_slot("Foot_L"), feature_slot("Foot_R"), percentile);
   const double toe = floor_of(read, input_frames, b.toe_left, b.toe_right, percentile) + rig.toe_floor_shift -
-                     floor_of(decoded, frames, slot("Toes_L"), slot("Toes_R"), percentile);
+                     floor_of(decoded, frames, feature_slot("Toes_L"), feature_slot("Toes_R"), percentile);
   for (int f = 0; f < frames; ++f) {
-    for (const char* name : {"Foot_L", "Foot_R"}) (*tracked)[static_cast<size_t>(f) * joints + slot(name)].y += ankle;
-    for (const char* name : {"Toes_L", "Toes_R"}) (*tracked)[static_cast<size_t>(f) * joints + slot(name)].y += toe;
+    for (const char* name : {"Foot_L", "Foot_R"}) (*tracked)[static_cast<size_t>(f) * joints + feature_slot(name)].y += ankle;
+    for (const char* name : {"Toes_L", "Toes_R"}) (*tracked)[static_cast<size_t>(f) * joints + feature_slot(name)].y += toe;
   }
 }
 
@@ -213,9 +205,7 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
   std::vector<int> leg_side(tracked_joints, -1);
   for (int s = 0; s < tracked_joints; ++s) {
     const std::string& name = feature_joint_names()[s];
-    const bool leg = name.rfind("UpperLeg", 0) == 0 || name.rfind("LowerLeg", 0) == 0 ||
-                     name.rfind("Foot", 0) == 0 || name.rfind("Toes", 0) == 0;
-    if (leg) leg_side[s] = name.back() == 'R' ? 1 : 0;
+    if (is_leg_joint(name)) leg_side[s] = name.back() == 'R' ? 1 : 0;
   }
   std::array<Vec3, 2> leg_shift{};
 

@@ -3,9 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/metrics/contact_metrics.h"
-#include "core/motion/gltf.h"
+#include "core/motion/clip_file.h"
 #include "core/motion/motion_import.h"
-#include "core/motion/text_file.h"
 #include "core/stylize/prepared_motion.h"
 #include "core/motion/rest_pose.h"
 #include "stylizer_test_support.h"
@@ -19,20 +18,11 @@ const ModelRestPose& capture_rest_pose() {
   return kRest;
 }
 
+// A rig's clip file (BVH or glTF) as the service reads it.
 ImportedClip read_rig_clip(const std::string& relative) {
-  auto clip = read_bvh_file(source_path(relative));
+  auto clip = read_clip_file(source_path(relative));
   if (!clip.ok()) throw std::runtime_error(clip.message());
   auto imported = import_clip(std::move(clip).value());
-  if (!imported.ok()) throw std::runtime_error(imported.message());
-  return std::move(imported).value();
-}
-
-ImportedClip read_gltf_rig_clip(const std::string& relative) {
-  auto bytes = read_text_file(source_path(relative));
-  if (!bytes.ok()) throw std::runtime_error(bytes.message());
-  auto gltf = parse_gltf(bytes.value());
-  if (!gltf.ok()) throw std::runtime_error(gltf.message());
-  auto imported = import_clip(std::move(gltf.value().clip));
   if (!imported.ok()) throw std::runtime_error(imported.message());
   return std::move(imported).value();
 }
@@ -181,7 +171,7 @@ TEST(OtherRigs, ARealCmuWalkKeepsItsContactsFloorAndPath) {
 TEST(OtherRigs, ABlenderMetarigWalkKeepsItsContactsFloorAndPath) {
   const std::pair<const char*, ImportedClip> files[] = {
       {"bvh", read_rig_clip("tests/data/blender_metarig/metarig_walk.bvh")},
-      {"glb", read_gltf_rig_clip("tests/data/blender_metarig/metarig_walk.glb")}};
+      {"glb", read_rig_clip("tests/data/blender_metarig/metarig_walk.glb")}};
   for (const auto& [kind, rig] : files) {
     SCOPED_TRACE(kind);
     EXPECT_EQ(rig.report.rig, "blender");
@@ -210,12 +200,6 @@ TEST(OtherRigs, ABlenderMetarigWalkKeepsItsContactsFloorAndPath) {
     }
   }
 }
-
-}  // namespace
-}  // namespace motionstyle::testing
-
-namespace motionstyle::testing {
-namespace {
 
 // A capture walk retargeted onto a rig of another rest pose reads, as the engine prepares it,
 // as the capture itself: read off the rig's bones, Rigify's spine (resting 15 degrees over) put
