@@ -42,6 +42,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     auto j = nlohmann::json::parse(nn::to_json(net_->options()));
     j["style_weight"] = weights_.style;
     j["classifier_weight"] = weights_.classifier;
+    j["mix_weight"] = weights_.mix;
     j["posture_weight"] = weights_.posture;
     j["posture_gaussian"] = weights_.posture_gaussian;
     j["posture_spread"] = weights_.posture_spread;
@@ -140,6 +141,11 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
         total = total + weights_.classifier * classified;
         losses.emplace_back("classifier", classified.item<double>());
       }
+    }
+    if (weights_.mix > 0) {
+      const torch::Tensor mixed = mix_loss(rng, c, s, style_batch.styles);
+      total = total + weights_.mix * mixed;
+      losses.emplace_back("mix", mixed.item<double>());
     }
     if (weights_.style > 0) {
       // L_style (Eq. 4): Gram matrices of the manifold encoder's latent of the output and of s.
@@ -278,6 +284,27 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   }
 
   // G(style, contact timing, trajectory): the motion with those three sources.
+  // The content in a mix of each pair's style clip and the next pair's (weights w and 1 - w per
+  // pair, drawn from `rng`), timing and path the content's, decoded as the posture loss decodes;
+  // the classifier's cross-entropy against the two labels in the same weights.
+  torch::Tensor mix_loss(std::mt19937& rng, const Motion& c, const Motion& s, const torch::Tensor& styles) {
+    const int64_t n = s.features.size(0);
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    std::vector<float> drawn(static_cast<size_t>(n));
+    for (float& w : drawn) w = uniform(rng);
+    const torch::Tensor w = torch::tensor(drawn).view({n, 1});
+    const torch::Tensor first = net_->encode_style(s.features);
+    nn::TransferCodes codes{w * first + (1 - w) * first.roll(1, 0),
+                            net_->encode_contact_timing(contact_probability(c.hip), c.hip),
+                            net_->encode_trajectory(c.hip)};
+    const nn::TransferOutput out = net_->decode(codes, c.hip.size(1));
+    const torch::Tensor posed = frozen_->manifold()->decode(posture_hip(out.hip), out.latent);
+    const torch::Tensor log_p = torch::log_softmax(frozen_->style_classifier()->forward(posed), 1);
+    const torch::Tensor chosen = log_p.gather(1, styles.view({n, 1}));
+    const torch::Tensor other = log_p.gather(1, styles.roll(1, 0).view({n, 1}));
+    return -(w * chosen + (1 - w) * other).mean();
+  }
+
   Motion generate(const Motion& style, const Motion& timing, const Motion& trajectory) {
     nn::TransferCodes codes{net_->encode_style(style.features),
                             net_->encode_contact_timing(contact_probability(timing.hip), timing.hip),

@@ -25,6 +25,11 @@ struct TransferLossWeights {
   // loss decodes it) against the style clip's label: a target for every pair, where the posture
   // loss has one only where the data holds the content in the target style.
   double classifier = 0.0;
+  // > 0 adds a loss on style mixes, as the engine makes them (a weighted mean of two style
+  // codes, weights drawn uniformly): the frozen classifier's cross-entropy on the mix's output
+  // against the two labels in those weights. Without it, a classifier loss on single styles
+  // teaches every code to commit to one class, and a 50/50 mix reads as one of its two.
+  double mix = 0.0;
   // > 0 adds the supervised posture loss: the output of (content c in style s1, style clip of
   // style s2) against a real window of c performed in s2 (the data is a grid of contents x
   // styles), compared by posture statistics (core/train/posture_loss.h).

@@ -188,6 +188,19 @@ TEST(Training, TransferNetAddsEachOptionalTermAtItsWeight) {
     EXPECT_NEAR(classified_steps[i].first - plain[i].first, 0.5 * term, 1e-4 * (1.0 + term));
   }
 
+  // The mix's loss enters at its weight; it draws its weights last, so the first step's other
+  // terms are the plain run's. Its cross-entropy against two labels is at least the smaller of
+  // the classifier's losses on one label each, so it is positive on a network that knows nothing.
+  TransferLossWeights mixed;
+  mixed.mix = 0.5;
+  const auto [mixed_steps, mixed_parameters] = two_steps(mixed);
+  EXPECT_DOUBLE_EQ(mixed_parameters["mix_weight"].get<double>(), 0.5);
+  const double mix_term = named(mixed_steps[0].second, "mix");
+  ASSERT_GT(mix_term, 1e-4);
+  EXPECT_TRUE(std::isfinite(mix_term));
+  EXPECT_NEAR(mixed_steps[0].first - plain[0].first, 0.5 * mix_term, 1e-4 * (1.0 + mix_term));
+  EXPECT_NEAR(named(mixed_steps[0].second, "posture"), named(plain[0].second, "posture"), 1e-6);
+
   // L_ctt as cross-entropy of f_delta(H)'s logits against the thresholded contacts: larger
   // than the squared difference of probabilities (which is at most 1 per frame and small
   // where both agree), and it replaces that term at the same weight.
