@@ -1,7 +1,11 @@
 #include "core/evaluation/contact_editing_eval.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <sstream>
+
+#include "core/metrics/foot_skating.h"
+#include "core/motion/analysis.h"
 
 namespace motionstyle {
 namespace {
@@ -29,6 +33,18 @@ Footstep footstep_for(const ContactLabels& contacts) {
 ContactLabels without_foot(ContactLabels labels, int foot) {
   for (auto& frame : labels) frame[foot] = 0;
   return labels;
+}
+
+// Fv of a clip of the capture skeleton, as the style rows measure it.
+Result<double> skating_of(const Clip& clip) {
+  auto analysis = analyse_clip(clip);
+  if (!analysis.ok()) return analysis.status();
+  return foot_skating(foot_tracks_above_floor(foot_joints_from_poses(analysis.value().poses, analysis.value().body)));
+}
+
+// |left touch-downs - right touch-downs|.
+int touch_down_imbalance(const ContactLabels& labels) {
+  return std::abs(count_touch_downs(without_foot(labels, 1)) - count_touch_downs(without_foot(labels, 0)));
 }
 
 }  // namespace
@@ -62,6 +78,10 @@ Result<std::vector<ContactEditingRow>> evaluate_contact_editing(const Stylizer& 
     footstep.agreement_before += r.agreement_before;
     footstep.agreement_after += r.agreement_after;
     footstep.changes += r.changes;
+    auto input_skating = skating_of(*c.clip), inserted_skating = skating_of(r.motion.clip);
+    if (!input_skating.ok() || !inserted_skating.ok()) return Status::Error("footstep insertion: the result cannot be analysed");
+    footstep.input_skating += input_skating.value();
+    footstep.skating += inserted_skating.value();
     footstep.clips += 1;
 
     ContactEditRequest swap;
@@ -72,6 +92,15 @@ Result<std::vector<ContactEditingRow>> evaluate_contact_editing(const Stylizer& 
     switching.agreement_before += swapped.value().agreement_before;
     switching.agreement_after += swapped.value().agreement_after;
     switching.changes += swapped.value().changes;
+    auto swapped_skating = skating_of(swapped.value().motion.clip);
+    if (!swapped_skating.ok()) return Status::Error("switching legs: the result cannot be analysed");
+    switching.input_skating += input_skating.value();
+    switching.skating += swapped_skating.value();
+    const int imbalance = touch_down_imbalance(swapped.value().motion.contacts);
+    const int requested = touch_down_imbalance(swapped.value().requested);
+    switching.even_steps += imbalance <= std::max(1, requested);
+    switching.step_imbalance += imbalance;
+    switching.requested_imbalance += requested;
     switching.clips += 1;
   }
   for (ContactEditingRow* row : {&footstep, &switching}) {
@@ -80,6 +109,11 @@ Result<std::vector<ContactEditingRow>> evaluate_contact_editing(const Stylizer& 
     row->step_agreement /= n;
     row->agreement_before /= n;
     row->agreement_after /= n;
+    row->skating /= n;
+    row->input_skating /= n;
+    row->even_steps /= n;
+    row->step_imbalance /= n;
+    row->requested_imbalance /= n;
   }
   return std::vector<ContactEditingRow>{footstep, switching};
 }
@@ -94,9 +128,13 @@ std::string contact_editing_markdown(const std::vector<ContactEditingRow>& rows)
          " which the foot touches; step frames: share of its swing and stance frames that do what was"
          " asked; other foot: the unedited foot's contact changes against its own; agreement: both"
          " feet, per frame, against the request, before and after; Ct P/R: both feet's contact"
-         " changes against the request.\n\n"
-      << "| Edit | clips | Planted | Step frames | Other foot P | Other foot R | Agreement before | after | Ct P | Ct R |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|\n";
+         " changes against the request; Fv: foot skating of the results and of the inputs; even steps"
+         " (switching legs): share of results whose touch-downs per foot are within one of each other"
+         " (or no further apart than the request's), with the mean |left - right| of the results and"
+         " of the requests.\n\n"
+      << "| Edit | clips | Planted | Step frames | Other foot P | Other foot R | Agreement before | after | Ct P | Ct R"
+         " | Fv | Fv input | Even steps | L-R result / requested |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ContactEditingRow& r : rows) {
     out << "| " << r.method << " | " << r.clips << " | ";
     if (r.has_step) {
@@ -106,7 +144,12 @@ std::string contact_editing_markdown(const std::vector<ContactEditingRow>& rows)
       out << "- | - | - | - | ";
     }
     out << r.agreement_before << " | " << r.agreement_after << " | " << r.changes.precision() << " | "
-        << r.changes.recall() << " |\n";
+        << r.changes.recall() << " | " << r.skating << " | " << r.input_skating << " | ";
+    if (r.has_step) {
+      out << "- | - |\n";
+    } else {
+      out << r.even_steps << " | " << r.step_imbalance << " / " << r.requested_imbalance << " |\n";
+    }
   }
   return out.str();
 }

@@ -21,6 +21,13 @@ struct ContactEditingRow {
   ContactChangeCounts other_foot;  // The foot that was not edited, against its own contacts.
   double agreement_before = 0, agreement_after = 0;  // Over both feet, against the request.
   ContactChangeCounts changes;                       // Both feet, against the request.
+  // Foot skating (Fv, core/metrics/foot_skating.h) of the results and of the inputs, each the
+  // mean over the clips: the edit should not make the feet slide more than the input's do.
+  double skating = 0, input_skating = 0;
+  // Switching legs: the share of clips whose result's touch-downs per foot are within one of
+  // each other (or no further apart than the request's), and the mean |left - right| of the
+  // results' and of the requests' touch-downs.
+  double even_steps = 0, step_imbalance = 0, requested_imbalance = 0;
 };
 
 struct EditingClip {

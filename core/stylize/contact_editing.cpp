@@ -202,7 +202,8 @@ Result<ContactEditResult> Stylizer::edit_contacts(const ContactEditRequest& requ
   const torch::Tensor features = impl_->decode_manifold(hip_windows, latents);
   // The feet are pinned as asked, not where f_delta of the edited h reads them: the edit moves
   // f_delta most of the way, and a foot pinned by its misses would slide or step unevenly.
-  auto result = impl_->finish(motion, impl_->blend(motion.plan, features, hip_windows), false, &wanted_labels);
+  auto result = impl_->finish(motion, impl_->blend(motion.plan, features, hip_windows), false, &wanted_labels,
+                              PlantedLabels::kEdited);
   if (!result.ok()) return result.status();
 
   ContactEditResult out;

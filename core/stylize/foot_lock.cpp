@@ -28,6 +28,14 @@ constexpr double kSwingClearance = 3.5;
 // Slower than this (cm per frame; 45 cm/s at 30 fps) a low swinging foot is lingering; faster,
 // it is a low swing, which detection does not read as contact and which is left alone.
 constexpr double kLingeringSpeed = 1.5;
+// An edited swing's arc where the content has no swing to copy (it stands): the lower of the
+// ankle and the toe at least this far above its floor at mid-swing (cm), on a parabola that is
+// 0 at lift-off and touch-down. Foot skating counts a moving foot below 2.5 cm; a real walk's
+// toe clears its floor by 1.5-3 cm at mid-swing.
+constexpr double kEditedSwingArc = 4.0;
+// Swings shorter than this (frames) are not arched: a foot lifted for a frame or two between
+// two stances is a flicker of the labels, not a step.
+constexpr int kShortestArchedSwing = 4;
 
 // One joint's floor over both feet and every frame, as contact detection takes it.
 double floor_of(const std::vector<Vec3>& tracked, int frames, int joints, int left, int right) {
@@ -107,21 +115,29 @@ bool reads_as_contact(const std::vector<Vec3>& tracked, int frames, int joints, 
   return false;
 }
 
+// A pinned stance, and how far the pin moved each of the foot's two joints on the ground at the
+// stance's first and last frame.
+struct PinnedStance {
+  ContactSegment segment;
+  std::array<Vec3, 2> shift_first, shift_last;
+};
+
 // Pins the foot of `slots` over each of `stances` whose decoded ankle is near the floor (every
 // one with `every_stance`):
 // lowered to the planted clearance and held at its mean ground position, eased in and out over
-// the blend frames. Returns the stances pinned.
-std::vector<ContactSegment> pin_stances(std::vector<Vec3>* tracked, int frames, int joints,
-                                        const std::vector<ContactSegment>& stances, const int slots[2],
-                                        const Floors& floors, double floor, bool every_stance) {
+// the blend frames (with `pin_inside_only`, held still at its mean position only inside the
+// stance: the swings are then carry_swings'). Returns the stances pinned.
+std::vector<PinnedStance> pin_stances(std::vector<Vec3>* tracked, int frames, int joints,
+                                      const std::vector<ContactSegment>& stances, const int slots[2],
+                                      const Floors& floors, double floor, bool every_stance, bool pin_inside_only) {
   const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
-  std::vector<ContactSegment> pinned;
+  std::vector<PinnedStance> pinned;
   for (const ContactSegment& segment : stances) {
     const int start = segment.begin, end = segment.end - 1;  // Inclusive, as the easing counts.
     double height = 0;
     for (int f = start; f <= end; ++f) height += at(f, slots[0]).y - floor;
     if (!every_stance && height / segment.frames() > kMaxPlantedAnkleHeight) continue;
-    pinned.push_back(segment);
+    PinnedStance stance{segment, {}, {}};
     // How far the foot comes down at each frame of the stance, eased in and out like the pin.
     std::vector<double> lowering(static_cast<size_t>(segment.frames()));
     for (int f = start; f <= end; ++f) {
@@ -144,17 +160,113 @@ std::vector<ContactSegment> pin_stances(std::vector<Vec3>* tracked, int frames, 
       Vec3 mean;
       for (int f = start; f <= end; ++f) mean += at(f, slots[j]);
       mean = mean * (1.0 / segment.frames());
+      stance.shift_first[j] = {mean.x - at(start, slots[j]).x, 0, mean.z - at(start, slots[j]).z};
+      stance.shift_last[j] = {mean.x - at(end, slots[j]).x, 0, mean.z - at(end, slots[j]).z};
       // Inside the segment: pinned; the blend frames on either side ease toward it.
-      for (int f = std::max(0, start - kFootLockBlendFrames); f <= std::min(frames - 1, end + kFootLockBlendFrames); ++f) {
+      const int blend = pin_inside_only ? 0 : kFootLockBlendFrames;
+      for (int f = std::max(0, start - blend); f <= std::min(frames - 1, end + blend); ++f) {
         const int outside = f < start ? start - f : f > end ? f - end : 0;
         const double weight = 1.0 - static_cast<double>(outside) / (kFootLockBlendFrames + 1);
         Vec3& p = at(f, slots[j]);
         p.x += (mean.x - p.x) * weight;
         p.z += (mean.z - p.z) * weight;
+        // An edit's stance is one still, flat foot: the decoded foot may roll or slap any way
+        // there, and a heel pivot made rigid from it drags the toe.
+        if (pin_inside_only) p.y = mean.y;
       }
     }
+    pinned.push_back(stance);
   }
   return pinned;
+}
+
+// Where an edited swing `span` frames from lift-off to touch-down is at `u` of the way, as the
+// content's swing nearest in length (stretched to fit) is, or the smoothstep and parabola.
+struct SwingPoint {
+  std::array<double, 2> height{};  // Ankle and toe above their floors, cm.
+  double progress = 0;
+};
+SwingPoint swing_point(const SwingProfiles& content_swings, int span, double u) {
+  const SwingProfile* nearest = nullptr;
+  const auto span_of = [](const SwingProfile& p) { return static_cast<int>(p.progress.size()) + 1; };
+  for (const SwingProfile& swing : content_swings) {
+    if (!nearest || std::abs(span_of(swing) - span) < std::abs(span_of(*nearest) - span)) nearest = &swing;
+  }
+  if (!nearest) {
+    const double arc = kEditedSwingArc * 4 * u * (1 - u);
+    return {{arc, arc}, u * u * (3 - 2 * u)};
+  }
+  // The swing's frames lie at u = 1/(n+1) ... n/(n+1); lift-off at 0 and touch-down at 1.
+  const int n = static_cast<int>(nearest->progress.size());
+  const double x = u * (n + 1) - 1;
+  const int below = static_cast<int>(std::floor(x));
+  const auto at = [&](const std::vector<double>& v, int i, double before, double after) {
+    return i < 0 ? before : i >= n ? after : v[i];
+  };
+  const auto blend = [&](const std::vector<double>& v, double before, double after) {
+    const double a = at(v, below, before, after), b = at(v, below + 1, before, after);
+    return a + (b - a) * (x - below);
+  };
+  return {{std::max(0.0, blend(nearest->ankle, 0.0, 0.0)), std::max(0.0, blend(nearest->toe, 0.0, 0.0))},
+          blend(nearest->progress, 0.0, 1.0)};
+}
+
+// The median number of frames from lift-off to touch-down of `content_swings`, 0 if none.
+int median_span(const SwingProfiles& content_swings) {
+  std::vector<int> spans;
+  for (const SwingProfile& swing : content_swings) spans.push_back(static_cast<int>(swing.progress.size()) + 1);
+  if (spans.empty()) return 0;
+  std::nth_element(spans.begin(), spans.begin() + spans.size() / 2, spans.end());
+  return spans[spans.size() / 2];
+}
+
+// Carries the foot of `slots` through each swing between two of `pinned` (in time order): each
+// joint goes on the ground from its pin to the next at the pace of the content's swing nearest
+// in length, and each of the two rises at least as high as that swing's did. The decoded
+// legs of an edit may stand or swing anywhere in between.
+void carry_swings(std::vector<Vec3>* tracked, int frames, int joints, const std::vector<PinnedStance>& pinned,
+                  const int slots[2], const Floors& floors, const SwingProfiles& content_swings) {
+  const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
+  if (pinned.empty()) return;
+  const double floor[2] = {floors.ankle, floors.toe};
+  const auto raise_to = [&](int f, const SwingPoint& point) {
+    for (int j = 0; j < 2; ++j) {
+      Vec3& p = at(f, slots[j]);
+      p.y += std::max(0.0, point.height[j] - (p.y - floor[j]));
+    }
+  };
+  // Before the first pin and after the last, the swing's other end lies outside the clip: the
+  // foot keeps the pin's whole shift (eased out over a few frames, it would be dragged along the
+  // ground), and rises as a swing of the content's median length does at that distance from it.
+  const int span = median_span(content_swings);
+  const auto carry_open_swing = [&](int pin, int direction, const std::array<Vec3, 2>& shift) {
+    for (int f = pin + direction; f >= 0 && f < frames; f += direction) {
+      for (int j = 0; j < 2; ++j) at(f, slots[j]) += shift[j];
+      const int from_pin = std::abs(f - pin);
+      if (span == 0 || from_pin >= span) continue;
+      const double u = direction < 0 ? 1.0 - static_cast<double>(from_pin) / span : static_cast<double>(from_pin) / span;
+      raise_to(f, swing_point(content_swings, span, u));
+    }
+  };
+  carry_open_swing(pinned.front().segment.begin, -1, pinned.front().shift_first);
+  carry_open_swing(pinned.back().segment.end - 1, 1, pinned.back().shift_last);
+  for (size_t i = 0; i + 1 < pinned.size(); ++i) {
+    const int lift_off = pinned[i].segment.end - 1, touch_down = pinned[i + 1].segment.begin;
+    const int span = touch_down - lift_off;
+    const std::array<Vec3, 2> from{at(lift_off, slots[0]), at(lift_off, slots[1])};
+    const std::array<Vec3, 2> to{at(touch_down, slots[0]), at(touch_down, slots[1])};
+    for (int f = lift_off + 1; f < touch_down; ++f) {
+      const double u = static_cast<double>(f - lift_off) / span;
+      const SwingPoint point = swing_point(content_swings, span, u);
+      for (int j = 0; j < 2; ++j) {
+        Vec3& p = at(f, slots[j]);
+        p.x = from[j].x + (to[j].x - from[j].x) * point.progress;
+        p.z = from[j].z + (to[j].z - from[j].z) * point.progress;
+      }
+      if (span - 1 < kShortestArchedSwing) continue;
+      raise_to(f, point);
+    }
+  }
 }
 
 // The blend frames beside `stance`, on the side of `direction` (-1 before, 1 after), that read
@@ -228,8 +340,45 @@ void lift_touches_beside(std::vector<Vec3>* tracked, int frames, int joints, con
 
 }  // namespace
 
+SwingProfiles swing_profiles(const std::vector<Vec3>& positions, int frames, const ContactLabels& contacts) {
+  const int joints = static_cast<int>(feature_joint_names().size());
+  const int feet[2][2] = {{feature_slot("Foot_L"), feature_slot("Toes_L")}, {feature_slot("Foot_R"), feature_slot("Toes_R")}};
+  const Floors floors{floor_of(positions, frames, joints, feet[0][0], feet[1][0]),
+                      floor_of(positions, frames, joints, feet[0][1], feet[1][1])};
+  const auto ground = [&](int f, int slot) {
+    const Vec3& p = positions[static_cast<size_t>(f) * joints + slot];
+    return Vec3{p.x, 0, p.z};
+  };
+  SwingProfiles out;
+  for (int foot = 0; foot < 2; ++foot) {
+    const std::vector<ContactSegment> stances = contact_segments(contacts, foot, frames);
+    for (size_t i = 0; i + 1 < stances.size(); ++i) {
+      const int lift_off = stances[i].end - 1, touch_down = stances[i + 1].begin;
+      if (touch_down - lift_off - 1 < kShortestArchedSwing) continue;
+      SwingProfile swing;
+      double travelled = 0;
+      for (int f = lift_off + 1; f <= touch_down; ++f) {
+        travelled += length(ground(f, feet[foot][0]) - ground(f - 1, feet[foot][0]));
+        if (f == touch_down) break;
+        swing.ankle.push_back(positions[static_cast<size_t>(f) * joints + feet[foot][0]].y - floors.ankle);
+        swing.toe.push_back(positions[static_cast<size_t>(f) * joints + feet[foot][1]].y - floors.toe);
+        swing.progress.push_back(travelled);
+      }
+      // A foot that barely moves (a step on the spot) is carried at the smoothstep's pace.
+      for (size_t k = 0; k < swing.progress.size(); ++k) {
+        const double u = static_cast<double>(k + 1) / (swing.progress.size() + 1);
+        swing.progress[k] = travelled > 1.0 ? swing.progress[k] / travelled : u * u * (3 - 2 * u);
+      }
+      out.push_back(std::move(swing));
+    }
+  }
+  return out;
+}
+
 void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted,
-                       const std::array<double, 2>& foot_lengths, bool every_stance) {
+                       const std::array<double, 2>& foot_lengths, PlantedLabels labels,
+                       const SwingProfiles& content_swings) {
+  const bool edited = labels == PlantedLabels::kEdited;
   const int joints = static_cast<int>(feature_joint_names().size());
   const int feet[2][2] = {{feature_slot("Foot_L"), feature_slot("Toes_L")}, {feature_slot("Foot_R"), feature_slot("Toes_R")}};
   const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
@@ -239,9 +388,12 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
                       floor_of(*tracked, frames, joints, feet[0][1], feet[1][1])};
 
   for (int foot = 0; foot < 2; ++foot) {
-    const std::vector<ContactSegment> pinned =
+    const std::vector<PinnedStance> pinned_stances =
         pin_stances(tracked, frames, joints, contact_segments(planted, foot, frames), feet[foot], floors, floor,
-                    every_stance);
+                    labels != PlantedLabels::kDecoded, edited);
+    if (edited) carry_swings(tracked, frames, joints, pinned_stances, feet[foot], floors, content_swings);
+    std::vector<ContactSegment> pinned;
+    for (const PinnedStance& stance : pinned_stances) pinned.push_back(stance.segment);
     if (foot_lengths[foot] > 0) make_foot_rigid(tracked, frames, joints, feet[foot], floors, foot_lengths[foot]);
     lift_touches_beside(tracked, frames, joints, pinned, feet[foot], floors);
     lift_lingering_swing(tracked, frames, joints, planted, foot, feet[foot], floors);

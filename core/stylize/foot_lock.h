@@ -15,6 +15,20 @@ namespace motionstyle {
 // Frames eased between the decoded and the pinned positions at each end of a contact segment.
 constexpr int kFootLockBlendFrames = 3;
 
+// What the labels given to the foot lock are.
+enum class PlantedLabels {
+  // f_delta's reading of the decoded hip velocity: only stances the decoded feet are near are pinned.
+  kDecoded,
+  // Contacts the answer must keep (the content's own): every stance pinned, a foot decoded in
+  // the air brought down.
+  kKept,
+  // Contacts an edit asked for: every stance pinned, and each swing carries the foot from one
+  // pin to the next over its whole length, clear of the floor. The decoded legs of an edit may
+  // stand where it asks them to swing, and a pin eased in over a few frames would drag the foot
+  // there along the ground.
+  kEdited,
+};
+
 // Pins, in `tracked` (frames x feature joints, world, model cm), the ankle and toe of each foot
 // over every segment where `planted` says it touches and the decoded ankle is near the floor:
 // their ground-plane (x, z) held at the segment's mean, and the foot lowered where the lower of
@@ -25,10 +39,24 @@ constexpr int kFootLockBlendFrames = 3;
 // With `foot_lengths` ({left, right}, model cm; 0 for as decoded), each foot is then made rigid
 // at that length from ankle to toe, as the skeleton will write it: the lower joint holds and the
 // other moves along the foot, so that a heel rising off a planted toe pivots on it.
-// With `every_stance` the labels are contacts the answer must keep (the content's own, or those
-// asked for), and every stance is pinned, a foot decoded in the air brought down.
+// `labels` says what `planted` holds (PlantedLabels). An edit's swing is carried as the
+// content's own swing nearest in length is (`content_swings`): its foot's ground travel from pin
+// to pin at that swing's pace, and its ankle and toe each at least that swing's height above
+// their floors (a run's swing rises 30 cm; at a walk's heel strike the toe is still up). Where the content has no
+// swing, the pace is a smoothstep and the height a parabola 4 cm high at mid-swing.
+struct SwingProfile {
+  // Per frame of the swing: the ankle's and the toe's height above their floors (cm), and the
+  // share of the swing's ground travel done (0 to 1).
+  std::vector<double> ankle, toe, progress;
+};
+using SwingProfiles = std::vector<SwingProfile>;
 void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted,
-                       const std::array<double, 2>& foot_lengths = {0, 0}, bool every_stance = false);
+                       const std::array<double, 2>& foot_lengths = {0, 0},
+                       PlantedLabels labels = PlantedLabels::kDecoded, const SwingProfiles& content_swings = {});
+
+// Each swing of `contacts` (the frames between two stances of one foot) in `positions` (frames
+// x feature joints, world, model cm).
+SwingProfiles swing_profiles(const std::vector<Vec3>& positions, int frames, const ContactLabels& contacts);
 
 // Where the knee goes for the hip at `hip` to put the ankle at `ankle` with bones of lengths
 // `thigh` and `shin`, bending toward `pole` (the decoded knee). An ankle out of reach leaves the

@@ -61,6 +61,21 @@ std::vector<Vec3> tracked_positions(const GeneratedMotion& motion, const RootTra
   return out;
 }
 
+// The feature joints' world positions of `analysis` (model cm), frames x joints.
+std::vector<Vec3> feature_positions(const ClipAnalysis& analysis) {
+  const int joints = static_cast<int>(feature_joint_names().size());
+  const PoseFeatures& features = analysis.features;
+  std::vector<Vec3> out(static_cast<size_t>(features.frames) * joints);
+  for (int f = 0; f < features.frames; ++f) {
+    const Quat facing = analysis.root.rotation(f);
+    for (int k = 0; k < joints; ++k) {
+      const float* v = features.frame(f) + k * kFeaturesPerJoint;
+      out[static_cast<size_t>(f) * joints + k] = analysis.root.positions[f] + rotate(facing, Vec3{v[0], v[1], v[2]});
+    }
+  }
+  return out;
+}
+
 // For each joint of the skeleton, the feature slot of the leg child its bone should point at
 // (hip to knee, knee to ankle, ankle to toe), or -1.
 std::vector<int> leg_aim_children(const Skeleton& skeleton, const JointNameMap& names, std::vector<int>* child_joint) {
@@ -171,7 +186,7 @@ void set_feet_on_input_floors(const ClipAnalysis& input, const RigReading& rig, 
 
 Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, const JointNameMap& names,
                       double position_scale, const ContactLabels* planted, const RigReading* rig,
-                      bool pin_every_stance) {
+                      PlantedLabels labels) {
   const RestPoseRetarget* retarget = rig ? &rig->retarget : nullptr;
   const Skeleton& skeleton = *input.clip.skeleton;
   const std::vector<int> slots = feature_slots(skeleton, names);
@@ -281,8 +296,12 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
     }
   }
   if (planted) {
-    lock_planted_feet(&tracked, frames, *planted, foot_lengths(skeleton, aim, aim_child, position_scale),
-                      pin_every_stance);
+    SwingProfiles content_swings;
+    if (labels == PlantedLabels::kEdited) {
+      content_swings = swing_profiles(feature_positions(input), input.features.frames, input.contacts);
+    }
+    lock_planted_feet(&tracked, frames, *planted, foot_lengths(skeleton, aim, aim_child, position_scale), labels,
+                      content_swings);
   }
   // An in-place cycle's answer goes back onto its belt, its feet pinned on the ground sliding
   // with it as the input's do.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/motion/analysis.h"
+#include "core/stylize/foot_lock.h"
 
 namespace motionstyle {
 
@@ -38,10 +39,9 @@ struct GeneratedMotion {
 // where a planted leg could not otherwise reach its pinned ankle. The result is resampled to the
 // input's frame rate.
 // With `rig`, the decoded rotations are turned back from the capture skeleton's into the rig's
-// own and the feet set on the rig's own floors. With `pin_every_stance`, `planted` holds
-// contacts the answer must keep, and every stance is pinned (foot_lock.h).
+// own and the feet set on the rig's own floors. `labels` says what `planted` holds (foot_lock.h).
 Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, const JointNameMap& names,
                       double position_scale, const ContactLabels* planted = nullptr, const RigReading* rig = nullptr,
-                      bool pin_every_stance = false);
+                      PlantedLabels labels = PlantedLabels::kDecoded);
 
 }  // namespace motionstyle

@@ -157,13 +157,14 @@ ContactLabels Stylizer::Impl::planted_feet(const HipVelocity& hip) const {
 }
 
 Result<StylizedMotion> Stylizer::Impl::finish(const PreparedMotion& input, const GeneratedMotion& motion,
-                                              bool play_backwards, const ContactLabels* planted) const {
+                                              bool play_backwards, const ContactLabels* planted,
+                                              PlantedLabels labels) const {
   StylizedMotion out;
   if (options.lock_feet) {
     ContactLabels pinned = planted ? *planted : planted_feet(motion.hip);
     if (play_backwards) pinned = as_read_backwards(std::move(pinned));
     out.clip = reconstruct_clip(input.analysis, motion, input.names, input.position_scale, &pinned, &input.rig,
-                                planted != nullptr);
+                                planted ? labels : PlantedLabels::kDecoded);
   } else {
     out.clip = reconstruct_clip(input.analysis, motion, input.names, input.position_scale, nullptr, &input.rig);
   }

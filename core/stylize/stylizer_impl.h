@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/nn/model_bundle.h"
+#include "core/stylize/foot_lock.h"
 #include "core/stylize/prepared_motion.h"
 #include "core/stylize/stylizer.h"
 
@@ -68,10 +69,11 @@ struct Stylizer::Impl {
   // `play_backwards` the input is a clip reversed in time (the engine restyles backward walks
   // played forwards) and the answer is that motion played backwards again. The feet are pinned
   // where `planted` (per model frame) says they touch: the contacts the answer must keep (the
-  // content's own, or those asked for); where it is null, where f_delta of the motion's hip
-  // velocity says.
+  // content's own, or those asked for, as `labels` says); where it is null, where f_delta of
+  // the motion's hip velocity says.
   Result<StylizedMotion> finish(const PreparedMotion& input, const GeneratedMotion& motion,
-                                bool play_backwards = false, const ContactLabels* planted = nullptr) const;
+                                bool play_backwards = false, const ContactLabels* planted = nullptr,
+                                PlantedLabels labels = PlantedLabels::kKept) const;
 };
 
 }  // namespace motionstyle

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "core/metrics/contact_metrics.h"
+#include "core/metrics/foot_skating.h"
 #include "core/motion/resample.h"
 #include "core/stylize/prepared_motion.h"
 
@@ -38,6 +40,41 @@ TEST(EditContacts, SwitchingLegsMovesTheContactsTowardTheRequest) {
   auto result = bundled_stylizer().edit_contacts(request);
   ASSERT_TRUE(result.ok()) << result.message();
   EXPECT_GT(result.value().agreement_after, result.value().agreement_before + 0.1);
+}
+
+double skating_of(const Clip& clip) {
+  const ClipAnalysis a = analysed(clip);
+  return foot_skating(foot_tracks_above_floor(foot_joints_from_poses(a.poses, a.body)));
+}
+
+int touch_downs_of(const ContactLabels& labels, int foot) {
+  ContactLabels one = labels;
+  for (auto& c : one) c[1 - foot] = 0;
+  return count_touch_downs(one);
+}
+
+// The decoded legs of a switch stand where the request swings them; the foot lock carries each
+// swing from pin to pin at the content's pace and height, so the answers slide no more than
+// their inputs over these walks (0.36x-1.8x per walk; before, 1.3-2.2x each, and 9 left and 12
+// right touch-downs where 9 and 10 were asked) and step as evenly as asked.
+TEST(EditContacts, SwitchingLegsKeepsTheFeetStillAndTheStepsEven) {
+  double skating_in = 0, skating_out = 0;
+  for (const char* name : {kWalk, "dataset-2_walk_youthful_007", "dataset-2_walk_masculine_003"}) {
+    SCOPED_TRACE(name);
+    const MotionInput motion = sample_input(name);
+    ContactEditRequest request{motion, std::nullopt, {}};
+    request.swap_legs = true;
+    auto result = bundled_stylizer().edit_contacts(request);
+    ASSERT_TRUE(result.ok()) << result.message();
+    const ContactEditResult& r = result.value();
+    skating_in += skating_of(motion.clip);
+    skating_out += skating_of(r.motion.clip);
+    EXPECT_GE(r.changes.precision(), 0.9);
+    EXPECT_GE(r.changes.recall(), 0.9);
+    const int asked = std::abs(touch_downs_of(r.requested, 0) - touch_downs_of(r.requested, 1));
+    EXPECT_LE(std::abs(touch_downs_of(r.motion.contacts, 0) - touch_downs_of(r.motion.contacts, 1)), std::max(1, asked));
+  }
+  EXPECT_LE(skating_out, 1.1 * skating_in);
 }
 
 TEST(EditContacts, SwapLegsAsksForEachFootTheOthersContacts) {

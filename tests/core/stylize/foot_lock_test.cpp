@@ -170,5 +170,71 @@ TEST(FootLock, APlantedFootRisesNoFasterThanAPlantedJointMoves) {
   EXPECT_NEAR(feet.at(29, feet.toe_l).y, 1.0, 1e-9);  // Caught up by the stance's end.
 }
 
+// An edit asks the left foot to stand at frames 0-9 and 30-39 and swing between, where the
+// decoded foot (as the decoded legs of a switch often do) stands still on the floor at x = 30.
+TEST(FootLock, AnEditedSwingCarriesTheFootFromPinToPinAtTheContentsPaceAndHeight) {
+  Feet feet;
+  for (int f = 0; f < Feet::kFrames; ++f) {
+    const bool stance = f < 10 || f >= 30;
+    feet.planted[f][0] = stance;
+    feet.at(f, feet.ankle_l) = {f < 10 ? 0.0 : f >= 30 ? 60.0 : 30.0, 8.0, 0};
+    feet.at(f, feet.toe_l) = {feet.at(f, feet.ankle_l).x + 15, 0.0, 0};
+  }
+  // The content's one swing, 20 frames from lift-off to touch-down: ankle and toe rise on arcs
+  // 12 and 6 cm high, the foot covering its ground slowly at first.
+  SwingProfile swing;
+  for (int k = 1; k < 20; ++k) {
+    const double u = k / 20.0;
+    swing.ankle.push_back(12 * 4 * u * (1 - u));
+    swing.toe.push_back(6 * 4 * u * (1 - u));
+    swing.progress.push_back(u * u);
+  }
+  lock_planted_feet(&feet.tracked, Feet::kFrames, feet.planted, {0, 0}, PlantedLabels::kEdited, {swing});
+  // Each stance one still foot, at its decoded place.
+  for (int f = 1; f < 10; ++f) {
+    EXPECT_NEAR(length(feet.at(f, feet.ankle_l) - feet.at(0, feet.ankle_l)), 0.0, 1e-9) << f;
+    EXPECT_NEAR(length(feet.at(f, feet.toe_l) - feet.at(0, feet.toe_l)), 0.0, 1e-9) << f;
+  }
+  EXPECT_NEAR(feet.at(30, feet.ankle_l).x, 60.0, 1e-9);
+  EXPECT_NEAR(feet.at(35, feet.ankle_l).x, 60.0, 1e-9);
+  // Between, at the content swing's pace (x from 0 to 60 as u squared) and at least its height.
+  for (int f = 10; f < 30; ++f) {
+    const double u = (f - 9) / 21.0;
+    SCOPED_TRACE(f);
+    EXPECT_GT(feet.at(f, feet.ankle_l).x, feet.at(f - 1, feet.ankle_l).x - 1e-9);
+    EXPECT_NEAR(feet.at(f, feet.ankle_l).x, 60.0 * u * u, 1.5);
+    EXPECT_GT(feet.at(f, feet.ankle_l).y - 8.0, 12 * 4 * u * (1 - u) - 1.0);
+    EXPECT_GT(feet.at(f, feet.toe_l).y, 6 * 4 * u * (1 - u) - 1.0);
+  }
+  // Labels of a transfer leave a still decoded foot where it is: no swing is made up.
+  Feet kept;
+  for (int f = 0; f < Feet::kFrames; ++f) {
+    kept.planted[f][0] = f < 10 || f >= 30;
+    kept.at(f, kept.ankle_l) = {30.0, 8.0, 0};
+    kept.at(f, kept.toe_l) = {45.0, 0.0, 0};
+  }
+  lock_planted_feet(&kept.tracked, Feet::kFrames, kept.planted, {0, 0}, PlantedLabels::kKept, {swing});
+  EXPECT_NEAR(kept.at(20, kept.ankle_l).x, 30.0, 1e-9);
+}
+
+// The content's swings: one per run of frames between two stances of a foot, with its heights
+// above the floors and its share of the ground covered.
+TEST(FootLock, SwingProfilesReadTheContentsOwnSwings) {
+  Feet feet;
+  ContactLabels contacts(Feet::kFrames, {0, 1});
+  for (int f = 0; f < Feet::kFrames; ++f) {
+    contacts[f][0] = f < 10 || f >= 30;
+    const double u = std::clamp((f - 9) / 21.0, 0.0, 1.0);
+    feet.at(f, feet.ankle_l) = {100 * u, 8.0 + 10 * std::sin(M_PI * u), 0};
+    feet.at(f, feet.toe_l) = {100 * u + 15, 5 * std::sin(M_PI * u), 0};
+  }
+  const SwingProfiles swings = swing_profiles(feet.tracked, Feet::kFrames, contacts);
+  ASSERT_EQ(swings.size(), 1u);
+  ASSERT_EQ(swings[0].progress.size(), 20u);
+  EXPECT_NEAR(swings[0].ankle[9], 10 * std::sin(M_PI * 10 / 21.0), 1e-9);
+  EXPECT_NEAR(swings[0].toe[9], 5 * std::sin(M_PI * 10 / 21.0), 1e-9);
+  EXPECT_NEAR(swings[0].progress[9], 10 / 21.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace motionstyle
