@@ -97,14 +97,32 @@ class ManifoldTrainer : public NetworkTrainer<nn::Manifold> {
 
 class StyleClassifierTrainer : public NetworkTrainer<nn::StyleClassifier> {
  public:
-  explicit StyleClassifierTrainer(const nn::StyleClassifierOptions& o)
-      : NetworkTrainer("style_classifier", nn::StyleClassifier(o)) {}
+  StyleClassifierTrainer(const nn::StyleClassifierOptions& o, double mixup)
+      : NetworkTrainer("style_classifier", nn::StyleClassifier(o)), mixup_(mixup) {}
+
+  std::string hyper_parameters() const override {
+    auto j = nlohmann::json::parse(nn::to_json(net_->options()));
+    j["mixup"] = mixup_;
+    return j.dump();
+  }
 
   std::pair<torch::Tensor, Losses> loss(const TrainingSet& data, std::mt19937& rng, int batch,
                                         double) override {
     WindowBatch b = data.sample(rng, batch, Split::kTrain, 0.5);
-    const torch::Tensor logits = net_->forward(b.features);
-    const torch::Tensor loss = torch::cross_entropy_loss(logits, b.styles);
+    const int64_t n = b.features.size(0);
+    // Per window: 1 for itself alone, else its share in a blend with the next window.
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    std::vector<float> own(static_cast<size_t>(n), 1.0f);
+    for (float& w : own) {
+      if (uniform(rng) < mixup_) w = uniform(rng);
+    }
+    const torch::Tensor w = torch::tensor(own);
+    const torch::Tensor features = w.view({n, 1, 1}) * b.features + (1 - w.view({n, 1, 1})) * b.features.roll(1, 0);
+    const torch::Tensor logits = net_->forward(features);
+    const torch::Tensor log_p = torch::log_softmax(logits, 1);
+    const torch::Tensor loss = -(w * log_p.gather(1, b.styles.view({n, 1})).squeeze(1) +
+                                 (1 - w) * log_p.gather(1, b.styles.roll(1, 0).view({n, 1})).squeeze(1))
+                                    .mean();
     const double accuracy = (logits.argmax(1) == b.styles).to(torch::kFloat).mean().item<double>();
     return {loss, {{"cross_entropy", loss.item<double>()}, {"accuracy", accuracy}}};
   }
@@ -118,6 +136,8 @@ class StyleClassifierTrainer : public NetworkTrainer<nn::StyleClassifier> {
     return nlohmann::json{{"accuracy", correct / std::max(1.0, total)}, {"windows", total}}.dump();
   }
 
+ private:
+  double mixup_;
 };
 
 }  // namespace
@@ -129,8 +149,9 @@ std::unique_ptr<ModelTrainer> make_manifold_trainer(const nn::ManifoldOptions& o
                                                     double spread_weight) {
   return std::make_unique<ManifoldTrainer>(options, beta, spread_weight);
 }
-std::unique_ptr<ModelTrainer> make_style_classifier_trainer(const nn::StyleClassifierOptions& options) {
-  return std::make_unique<StyleClassifierTrainer>(options);
+std::unique_ptr<ModelTrainer> make_style_classifier_trainer(const nn::StyleClassifierOptions& options,
+                                                            double mixup) {
+  return std::make_unique<StyleClassifierTrainer>(options, mixup);
 }
 
 }  // namespace motionstyle

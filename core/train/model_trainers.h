@@ -23,7 +23,12 @@ std::unique_ptr<ModelTrainer> make_contact_net_trainer(const nn::ContactNetOptio
 std::unique_ptr<ModelTrainer> make_manifold_trainer(const nn::ManifoldOptions& options, double beta,
                                                     double spread_weight = 0.0);
 
-// Style classifier: cross-entropy over the style labels.
-std::unique_ptr<ModelTrainer> make_style_classifier_trainer(const nn::StyleClassifierOptions& options);
+// Style classifier: cross-entropy over the style labels. With `mixup` > 0, that share of each
+// batch's windows is blended with another window of the batch (features w and 1 - w, w drawn
+// uniformly) and scored against both labels in those weights: a classifier trained on pure
+// styles alone reads a motion between two styles as one of them, or a third, with certainty,
+// so its probabilities say nothing about a style mix (StyleSource::mix).
+std::unique_ptr<ModelTrainer> make_style_classifier_trainer(const nn::StyleClassifierOptions& options,
+                                                            double mixup = 0.0);
 
 }  // namespace motionstyle

@@ -26,7 +26,7 @@ namespace {
 const char* kUsage =
     "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
-    "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F]\n"
+    "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F] [--mixup P]\n"
     "                         [--spread-weight F] [--style-weight F] [--classifier-weight F]\n"
     "                         [--mix-weight F] [--posture-weight F]\n"
     "                         [--posture-gaussian] [--posture-spread-weight F]\n"
@@ -48,7 +48,9 @@ const char* kUsage =
     "    and writes the finished model to --out (default models/default) with its validation\n"
     "    metrics. Losses go to DIR/MODEL_loss.csv. --beta: the manifold's KL weight;\n"
     "    --spread-weight: the manifold's loss on each feature's range over the window, decoded\n"
-    "    against real (default 0);\n"
+    "    against real (default 0); --mixup P: the style classifier's share of windows blended\n"
+    "    with another (weights w, 1 - w) and scored against both labels, so that a motion between\n"
+    "    two styles reads as both (default 0);\n"
     "    --style-weight: the transfer net's L_style weight (default 0, as in the paper);\n"
     "    --classifier-weight: its loss of the frozen style classifier's cross-entropy on the\n"
     "    output against the style clip's style (default 0); --mix-weight: its loss of that\n"
@@ -164,7 +166,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
   options.work_dir = "build/training";
   options.out_dir = "models/default";
   int threads = 2;
-  double beta = 1e-3, spread_weight = 0.0;
+  double beta = 1e-3, spread_weight = 0.0, mixup = 0.0;
   TransferLossWeights transfer_weights;
   nn::TransferNetOptions transfer_options;
   bool steps_given = false;
@@ -181,6 +183,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--threads" && has_value) threads = std::stoi(args[++i]);
     else if (a == "--beta" && has_value) beta = std::stod(args[++i]);
     else if (a == "--spread-weight" && has_value) spread_weight = std::stod(args[++i]);
+    else if (a == "--mixup" && has_value) mixup = std::stod(args[++i]);
     else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
     else if (a == "--classifier-weight" && has_value) transfer_weights.classifier = std::stod(args[++i]);
     else if (a == "--mix-weight" && has_value) transfer_weights.mix = std::stod(args[++i]);
@@ -242,7 +245,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
   } else if (model == "style_classifier") {
     nn::StyleClassifierOptions o;
     o.styles = static_cast<int64_t>(data.cache().styles.size());
-    trainer = make_style_classifier_trainer(o);
+    trainer = make_style_classifier_trainer(o, mixup);
     if (!steps_given) options.steps = 6000;
   } else if (model == "manifold") {
     trainer = make_manifold_trainer({}, beta, spread_weight);

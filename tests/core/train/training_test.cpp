@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "core/nn/checkpoint.h"
 #include "core/train/model_trainers.h"
@@ -218,6 +221,33 @@ TEST(Training, StyleClassifierLossFalls) {
   ASSERT_TRUE(run_training(*trainer, sample_training_set(), o).ok());
   const auto [first, last] = first_and_last_loss(o.work_dir + "/style_classifier_loss.csv", 2);
   EXPECT_LT(last, first);
+}
+
+// With mixup, windows are blended and scored against both labels: the same network and batch
+// give another loss than without, the share is recorded with the checkpoint, and it still learns.
+TEST(Training, StyleClassifierMixupBlendsWindowsAndScoresBothLabels) {
+  nn::StyleClassifierOptions small;
+  small.styles = 7;
+  small.hidden = 32;
+  const auto first_loss = [&](double mixup) {
+    torch::manual_seed(7);
+    auto trainer = make_style_classifier_trainer(small, mixup);
+    std::mt19937 rng(3);
+    return std::pair{trainer->loss(sample_training_set(), rng, 8, 0.0).first.item<double>(),
+                     nlohmann::json::parse(trainer->hyper_parameters())};
+  };
+  const auto [plain, plain_parameters] = first_loss(0.0);
+  const auto [mixed, mixed_parameters] = first_loss(1.0);
+  EXPECT_TRUE(std::isfinite(mixed));
+  EXPECT_GT(std::fabs(mixed - plain), 1e-4);
+  EXPECT_DOUBLE_EQ(plain_parameters["mixup"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(mixed_parameters["mixup"].get<double>(), 1.0);
+
+  TrainerOptions o = options_for("classifier_mixup", 40);
+  auto trainer = make_style_classifier_trainer(small, 0.5);
+  ASSERT_TRUE(run_training(*trainer, sample_training_set(), o).ok());
+  const auto [start, end] = first_and_last_loss(o.work_dir + "/style_classifier_loss.csv", 2);
+  EXPECT_LT(end, start);
 }
 
 }  // namespace
