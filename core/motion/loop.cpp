@@ -116,6 +116,11 @@ Clip cut_cycle(const Clip& repeated, const LoopCycle& cycle, int index) {
   const PoseSequence all = decode_poses(repeated);
   const int first = index * cycle.frames, next = first + cycle.frames;
   const int frames = cycle.frames + (cycle.last_repeats_first ? 1 : 0);
+  // An open cycle (its last frame the one before its first, as Xbot's walk is cut) is cut
+  // closed: its frames spread over the whole cycle, a frame's worth slower, so that its last is
+  // its first pose again, moved on by the travel. A player that wraps at the last keyframe
+  // (three.js, glTF viewers) then shows no seam; the input jumped a frame's motion there.
+  const double source_per_frame = cycle.last_repeats_first || frames < 2 ? 1.0 : static_cast<double>(cycle.frames) / (frames - 1);
   PoseSequence poses;
   poses.frames = frames;
   poses.joints = all.joints;
@@ -130,9 +135,15 @@ Clip cut_cycle(const Clip& repeated, const LoopCycle& cycle, int index) {
     const Vec3 gap = all.translation(next, j) - all.translation(first, j) - carried;
     const Vec3 back = j == mover ? step * static_cast<double>(index) : Vec3{};
     for (int f = 0; f < frames; ++f) {
-      const double t = static_cast<double>(f) / cycle.frames;
-      poses.rotation(f, j) = normalized(slerp(Quat::Identity(), seam, t) * all.rotation(first + f, j));
-      poses.translation(f, j) = all.translation(first + f, j) - gap * t - back;
+      const double source = f * source_per_frame;
+      const int below = std::min(static_cast<int>(source), cycle.frames);
+      const int above = std::min(below + 1, cycle.frames);
+      const double u = source - below;
+      const Quat rotation = slerp(all.rotation(first + below, j), all.rotation(first + above, j), u);
+      const Vec3 translation = all.translation(first + below, j) * (1 - u) + all.translation(first + above, j) * u;
+      const double t = source / cycle.frames;
+      poses.rotation(f, j) = normalized(slerp(Quat::Identity(), seam, t) * rotation);
+      poses.translation(f, j) = translation - gap * t - back;
     }
   }
   return encode_poses(repeated.skeleton, poses, repeated.frame(first));

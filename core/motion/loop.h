@@ -36,8 +36,9 @@ Clip repeat_loop(const Clip& clip, const LoopCycle& cycle, int cycles);
 
 // The `index`th cycle of `repeated` (a clip repeat_loop made, restyled), moved back by the
 // travel of the cycles before it, each joint eased over the cycle from its own start towards
-// the next cycle's, so that played in a loop it has no seam. It has the input's length again
-// (the first frame repeated last where the input's was).
+// the next cycle's, so that played in a loop it has no seam. It has the input's length again,
+// its last frame the first pose again (moved on by the travel): an open cycle's frames are
+// spread over the whole cycle to make it so.
 Clip cut_cycle(const Clip& repeated, const LoopCycle& cycle, int index);
 
 }  // namespace motionstyle

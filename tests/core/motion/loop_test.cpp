@@ -73,12 +73,18 @@ TEST(Loop, ACycleRepeatedAndCutAgainIsTheCycleAndItsEndsMeet) {
   const Clip cut = cut_cycle(repeated, *loop, 1);
   EXPECT_EQ(cut.frames, loop->last_repeats_first ? loop->frames + 1 : loop->frames);
   const GlobalPoses c = forward_kinematics(cut);
-  // Not restyled, the cut cycle is the cycle (within the seam's easing, which is small here).
-  double largest = 0;
+  // Not restyled, the cut cycle is the cycle, within the seam's easing and, where the cycle is
+  // open (its last frame near its first but not a copy, as here), a frame's motion: an open
+  // cycle is cut closed (AnOpenCycleIsCutClosed). The body only: joint_Root above the hips
+  // stays put in the input, and the repeats carry it on.
+  double largest = 0, frame_step = 0;
   for (int f = 0; f < loop->frames; ++f) {
-    for (int j = 0; j < c.joints; ++j) largest = std::max(largest, length(c.position(f, j) - a.position(f, j)));
+    for (int j = hips; j < c.joints; ++j) {
+      largest = std::max(largest, length(c.position(f, j) - a.position(f, j)));
+      if (f > 0) frame_step = std::max(frame_step, length(a.position(f, j) - a.position(f - 1, j)));
+    }
   }
-  EXPECT_LT(largest, 3.0);
+  EXPECT_LT(largest, (loop->last_repeats_first ? 0.0 : frame_step) + 3.0);
   // Played in a loop it has no seam: the frame after its last (its first, one stride on) is as
   // close to its last as its frames are to each other.
   const int last = loop->frames - 1;
@@ -88,6 +94,34 @@ TEST(Loop, ACycleRepeatedAndCutAgainIsTheCycleAndItsEndsMeet) {
     step = std::max(step, length(c.position(last, j) - c.position(last - 1, j)));
   }
   EXPECT_LT(seam, 1.5 * step + 0.5);
+}
+
+// A cycle cut open (its last frame the one before its first, as Xbot's walk is) is cut closed
+// from its repeats: the last frame its first pose again, one stride on, so that a player that
+// wraps at the last keyframe shows no seam; the frames in between are the cycle's, a frame's
+// worth slower.
+TEST(Loop, AnOpenCycleIsCutClosed) {
+  Clip cycle = walk_cycle();
+  cycle.frames -= 1;
+  cycle.values.resize(static_cast<size_t>(cycle.frames) * cycle.stride());
+  auto loop = find_loop(cycle);
+  ASSERT_TRUE(loop);
+  ASSERT_FALSE(loop->last_repeats_first);
+  const Clip cut = cut_cycle(repeat_loop(cycle, *loop, 4), *loop, 1);
+  ASSERT_EQ(cut.frames, cycle.frames);
+  const GlobalPoses c = forward_kinematics(cut), a = forward_kinematics(cycle);
+  const int hips = cycle.skeleton->find("Hips"), last = cut.frames - 1;
+  double seam = 0, largest = 0, step = 0;
+  for (int j = hips; j < c.joints; ++j) seam = std::max(seam, length(c.position(0, j) + loop->travel - c.position(last, j)));
+  EXPECT_LT(seam, 1e-6);
+  for (int f = 0; f < cut.frames; ++f) {
+    // Frame f shows the cycle at f * N / (N - 1): within a frame's motion of the input's frame f.
+    for (int j = hips; j < c.joints; ++j) {
+      largest = std::max(largest, length(c.position(f, j) - a.position(f, j)));
+      if (f > 0) step = std::max(step, length(a.position(f, j) - a.position(f - 1, j)));
+    }
+  }
+  EXPECT_LT(largest, step + 0.5);
 }
 
 }  // namespace
