@@ -28,7 +28,7 @@ const char* kUsage =
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F] [--mixup P]\n"
     "                         [--spread-weight F] [--style-weight F] [--classifier-weight F]\n"
-    "                         [--mix-weight F] [--posture-weight F]\n"
+    "                         [--mix-weight F] [--mix-posture-weight F] [--posture-weight F]\n"
     "                         [--posture-gaussian] [--posture-spread-weight F]\n"
     "                         [--bounce-from-style] [--sway-from-style] [--foot-weight F]\n"
     "                         [--timing-bounce-weight F] [--timing-bounce-moving-only]\n"
@@ -55,7 +55,9 @@ const char* kUsage =
     "    --classifier-weight: its loss of the frozen style classifier's cross-entropy on the\n"
     "    output against the style clip's style (default 0); --mix-weight: its loss of that\n"
     "    classifier on the output of a mix of two style clips' codes (weights w, 1 - w drawn\n"
-    "    per pair) against the two styles in those weights (default 0);\n"
+    "    per pair) against the two styles in those weights (default 0); --mix-posture-weight: its\n"
+    "    posture loss on such a mix against the same mixture of two real performances' posture\n"
+    "    (default 0);\n"
     "    --posture-weight: its supervised posture loss against the real clip of the content in\n"
     "    the target style (default 0); --posture-gaussian: that loss is the squared difference of each\n"
     "    posture statistic in units of its spread between performances of one content and style\n"
@@ -187,6 +189,7 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
     else if (a == "--style-weight" && has_value) transfer_weights.style = std::stod(args[++i]);
     else if (a == "--classifier-weight" && has_value) transfer_weights.classifier = std::stod(args[++i]);
     else if (a == "--mix-weight" && has_value) transfer_weights.mix = std::stod(args[++i]);
+    else if (a == "--mix-posture-weight" && has_value) transfer_weights.mix_posture = std::stod(args[++i]);
     else if (a == "--posture-weight" && has_value) transfer_weights.posture = std::stod(args[++i]);
     else if (a == "--paired-style" && has_value) transfer_weights.paired_style = std::stod(args[++i]);
     else if (a == "--posture-gaussian") transfer_weights.posture_gaussian = true;

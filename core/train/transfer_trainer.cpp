@@ -1,5 +1,6 @@
 #include "core/train/transfer_trainer.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 
@@ -43,6 +44,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     j["style_weight"] = weights_.style;
     j["classifier_weight"] = weights_.classifier;
     j["mix_weight"] = weights_.mix;
+    j["mix_posture_weight"] = weights_.mix_posture;
     j["posture_weight"] = weights_.posture;
     j["posture_gaussian"] = weights_.posture_gaussian;
     j["posture_spread"] = weights_.posture_spread;
@@ -146,6 +148,11 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
       const torch::Tensor mixed = mix_loss(rng, c, s, style_batch.styles);
       total = total + weights_.mix * mixed;
       losses.emplace_back("mix", mixed.item<double>());
+    }
+    if (weights_.mix_posture > 0) {
+      const torch::Tensor mixed = mix_posture_loss(data, rng, content_batch, style_batch);
+      total = total + weights_.mix_posture * mixed;
+      losses.emplace_back("mix_posture", mixed.item<double>());
     }
     if (weights_.style > 0) {
       // L_style (Eq. 4): Gram matrices of the manifold encoder's latent of the output and of s.
@@ -303,6 +310,33 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
     const torch::Tensor chosen = log_p.gather(1, styles.view({n, 1}));
     const torch::Tensor other = log_p.gather(1, styles.roll(1, 0).view({n, 1}));
     return -(w * chosen + (1 - w) * other).mean();
+  }
+
+  // The content in a mix of `style_batch`'s clips and another draw's (weights w and 1 - w per
+  // pair), timing and path the content's, decoded as the posture loss decodes; its posture
+  // statistics against the same mixture of those of real performances of the content in the two
+  // styles, over the pairs where the data holds both.
+  torch::Tensor mix_posture_loss(const TrainingSet& data, std::mt19937& rng, const WindowBatch& content_batch,
+                                 const WindowBatch& style_batch) {
+    const WindowBatch other_batch = data.sample_styles_for(rng, content_batch, std::max(weights_.paired_style, 0.7), 0.5);
+    const int64_t n = style_batch.features.size(0);
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    std::vector<float> drawn(static_cast<size_t>(n));
+    for (float& w : drawn) w = uniform(rng);
+    const torch::Tensor w = torch::tensor(drawn).view({n, 1});
+    const auto [first_target, first_found] = data.sample_matching(rng, pair_requests(content_batch, style_batch), Split::kTrain);
+    const auto [other_target, other_found] = data.sample_matching(rng, pair_requests(content_batch, other_batch), Split::kTrain);
+    const PostureMeasure& measure = posture_measure(data);
+    const torch::Tensor ws = w.view({n, 1, 1, 1});
+    const torch::Tensor target = (ws * measure.statistics(first_target.features) +
+                                  (1 - ws) * measure.statistics(other_target.features))
+                                     .detach();
+    nn::TransferCodes codes{w * net_->encode_style(style_batch.features) + (1 - w) * net_->encode_style(other_batch.features),
+                            net_->encode_contact_timing(contact_probability(content_batch.hip), content_batch.hip),
+                            net_->encode_trajectory(content_batch.hip)};
+    const nn::TransferOutput out = net_->decode(codes, content_batch.hip.size(1));
+    const torch::Tensor posed = frozen_->manifold()->decode(posture_hip(out.hip), out.latent);
+    return posture_loss(measure.statistics(posed), target, first_found * other_found, weights_.posture_spread);
   }
 
   Motion generate(const Motion& style, const Motion& timing, const Motion& trajectory) {

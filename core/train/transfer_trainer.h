@@ -30,6 +30,12 @@ struct TransferLossWeights {
   // against the two labels in those weights. Without it, a classifier loss on single styles
   // teaches every code to commit to one class, and a 50/50 mix reads as one of its two.
   double mix = 0.0;
+  // > 0 adds the posture loss on style mixes: the content in a w / 1 - w mix of two style
+  // clips' codes (weights drawn per pair, both clips drawn as paired_style draws) against the
+  // same mixture of the posture statistics of two real performances of the content, one in each
+  // clip's style, where the data holds both. The data says what a mix looks like; a classifier
+  // of pure styles reads most mixes as a third style.
+  double mix_posture = 0.0;
   // > 0 adds the supervised posture loss: the output of (content c in style s1, style clip of
   // style s2) against a real window of c performed in s2 (the data is a grid of contents x
   // styles), compared by posture statistics (core/train/posture_loss.h).

@@ -201,6 +201,17 @@ TEST(Training, TransferNetAddsEachOptionalTermAtItsWeight) {
   EXPECT_NEAR(mixed_steps[0].first - plain[0].first, 0.5 * mix_term, 1e-4 * (1.0 + mix_term));
   EXPECT_NEAR(named(mixed_steps[0].second, "posture"), named(plain[0].second, "posture"), 1e-6);
 
+  // The posture loss on mixes enters at its weight too, drawn after every other term; on the
+  // tiny set's grid (every content in every style) it has targets, so it is above 0.
+  TransferLossWeights mixed_posture;
+  mixed_posture.mix_posture = 0.5;
+  const auto [mp_steps, mp_parameters] = two_steps(mixed_posture);
+  EXPECT_DOUBLE_EQ(mp_parameters["mix_posture_weight"].get<double>(), 0.5);
+  const double mp_term = named(mp_steps[0].second, "mix_posture");
+  ASSERT_GT(mp_term, 1e-4);
+  EXPECT_NEAR(mp_steps[0].first - plain[0].first, 0.5 * mp_term, 1e-4 * (1.0 + mp_term));
+  EXPECT_NEAR(named(mp_steps[0].second, "posture"), named(plain[0].second, "posture"), 1e-6);
+
   // L_ctt as cross-entropy of f_delta(H)'s logits against the thresholded contacts: larger
   // than the squared difference of probabilities (which is at most 1 per frame and small
   // where both agree), and it replaces that term at the same weight.
