@@ -116,11 +116,14 @@ Clip cut_cycle(const Clip& repeated, const LoopCycle& cycle, int index) {
   const PoseSequence all = decode_poses(repeated);
   const int first = index * cycle.frames, next = first + cycle.frames;
   const int frames = cycle.frames + (cycle.last_repeats_first ? 1 : 0);
-  // An open cycle (its last frame the one before its first, as Xbot's walk is cut) is cut
-  // closed: its frames spread over the whole cycle, a frame's worth slower, so that its last is
-  // its first pose again, moved on by the travel. A player that wraps at the last keyframe
-  // (three.js, glTF viewers) then shows no seam; the input jumped a frame's motion there.
-  const double source_per_frame = cycle.last_repeats_first || frames < 2 ? 1.0 : static_cast<double>(cycle.frames) / (frames - 1);
+  // An open cycle (its last frame the one before its first, as Xbot's walk is cut) of enough
+  // frames is cut closed: its frames spread over the whole cycle, a frame's worth faster, so
+  // that its last is its first pose again, moved on by the travel. A player that wraps at the
+  // last keyframe (three.js, glTF viewers) then shows no seam where the input jumped a frame's
+  // motion. A short cycle stays open: 11 frames (Babylon.js's Walking.glb at 10 fps) would play
+  // 10% faster, its planted feet off their belt.
+  const bool close = !cycle.last_repeats_first && frames >= 2 && 1.0 / (frames - 1) <= kMostClosingSpeedUp;
+  const double source_per_frame = close ? static_cast<double>(cycle.frames) / (frames - 1) : 1.0;
   PoseSequence poses;
   poses.frames = frames;
   poses.joints = all.joints;

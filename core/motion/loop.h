@@ -34,11 +34,14 @@ std::optional<LoopCycle> find_loop(const Clip& clip, const JointNameMap& names =
 // The cycle played `cycles` times over, each repeat carried on by the cycle's travel.
 Clip repeat_loop(const Clip& clip, const LoopCycle& cycle, int cycles);
 
+// An open cycle is cut closed (cut_cycle) when that plays it at most this much faster.
+constexpr double kMostClosingSpeedUp = 0.05;
+
 // The `index`th cycle of `repeated` (a clip repeat_loop made, restyled), moved back by the
 // travel of the cycles before it, each joint eased over the cycle from its own start towards
 // the next cycle's, so that played in a loop it has no seam. It has the input's length again,
-// its last frame the first pose again (moved on by the travel): an open cycle's frames are
-// spread over the whole cycle to make it so.
+// its last frame the first pose again (moved on by the travel): an open cycle of 21 frames or
+// more has its frames spread over the whole cycle to make it so; a shorter one stays open.
 Clip cut_cycle(const Clip& repeated, const LoopCycle& cycle, int index);
 
 }  // namespace motionstyle

@@ -9,9 +9,9 @@
 namespace motionstyle {
 namespace {
 
-// At least this share of the foot joints' frames must lie near the floor: a cycle in the air (a
-// jump, a swim) has no belt to read.
-constexpr double kMinLowShare = 0.2;
+// At least this share of the lower foot's frames (per joint: ankles, toes) must lie near the
+// floor: a cycle in the air (a jump, a swim) has no belt to read.
+constexpr double kMinLowShare = 0.4;
 // This share of those frames must move with the belt (within half its speed), else the low feet
 // scatter (turning on the spot, shuffling) and there is no one belt.
 constexpr double kMinCoherentShare = 0.5;
@@ -37,15 +37,16 @@ std::optional<Vec3> treadmill_belt(const GlobalPoses& poses, const BodyJoints& b
       for (int f = 0; f < poses.frames; ++f) heights[side].push_back(poses.position(f, pair[side]).y);
     }
     const double floor = floor_height(heights[0], heights[1], thresholds.floor_percentile);
-    for (int side = 0; side < 2; ++side) {
-      for (int f = 1; f < poses.frames; ++f) {
-        if (heights[side][f] - floor >= thresholds.height_cm) continue;
-        const Vec3 step = poses.position(f, pair[side]) - poses.position(f - 1, pair[side]);
-        low_velocities.push_back(Vec3{step.x, 0, step.z} * (1.0 / frame_time));
-      }
+    // Per frame the lower foot only: the one standing on the belt. A swing that passes low (an
+    // elderly shuffle) moves the other way, and counted with the stance feet it hid the belt.
+    for (int f = 1; f < poses.frames; ++f) {
+      const int side = heights[0][f] <= heights[1][f] ? 0 : 1;
+      if (heights[side][f] - floor >= thresholds.height_cm) continue;
+      const Vec3 step = poses.position(f, pair[side]) - poses.position(f - 1, pair[side]);
+      low_velocities.push_back(Vec3{step.x, 0, step.z} * (1.0 / frame_time));
     }
   }
-  if (low_velocities.size() < kMinLowShare * 4 * (poses.frames - 1)) return std::nullopt;
+  if (low_velocities.size() < kMinLowShare * 2 * (poses.frames - 1)) return std::nullopt;
   std::vector<double> xs, zs;
   for (const Vec3& v : low_velocities) {
     xs.push_back(v.x);
