@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/metrics/contact_metrics.h"
 #include "core/motion/analysis.h"
 #include "test_support.h"
@@ -43,6 +45,36 @@ TEST(Treadmill, AWalkWithItsTravelTakenOutStridesOnABeltAtItsSpeed) {
   const GlobalPoses on_belt = forward_kinematics(in_place);
   const ContactLabels sliding = detect_contacts(on_belt, walked.body, in_place.frame_time);
   EXPECT_LT(count_contact_changes(sliding, real.contacts).recall(), 0.5);
+}
+
+// A shuffle on the belt (an elderly walk restyled in place): every swing passes 1 cm over the
+// floor, moving forward as fast as the stance foot moves back. The belt is the stance foot's.
+// (Here the double-support frames keep the stance feet the majority of the low ones, so reading
+// every low foot found the belt too; Xbot's walk restyled as elderly, whose low swings were
+// two thirds of the low frames, read 101 cm/s with 16% of them on it, and no belt.)
+TEST(Treadmill, AShuffleWhoseSwingsPassLowIsReadOnItsBelt) {
+  const Clip walk = testing::load_sample("dataset-2_walk_normal_001");
+  const Clip in_place = testing::on_treadmill(walk);
+  GlobalPoses poses = forward_kinematics(in_place);
+  const BodyJoints body = BodyJoints::Resolve(*in_place.skeleton).value();
+  const auto reference = treadmill_belt(poses, body, in_place.frame_time);
+  ASSERT_TRUE(reference.has_value());
+  const auto height = [&](int f, int j) -> double& { return poses.positions[static_cast<size_t>(f) * poses.joints + j].y; };
+  double floor = 1e9;
+  for (int f = 0; f < poses.frames; ++f) floor = std::min({floor, height(f, body.toe_left), height(f, body.toe_right)});
+  for (int f = 0; f < poses.frames; ++f) {
+    // The higher foot of the frame comes down to 1 cm over the floor, ankle and toe alike.
+    const bool left_higher = height(f, body.ankle_left) > height(f, body.ankle_right);
+    const int ankle = left_higher ? body.ankle_left : body.ankle_right, toe = left_higher ? body.toe_left : body.toe_right;
+    const double drop = std::min(height(f, ankle), height(f, toe)) - (floor + 1.0);
+    if (drop > 0) {
+      height(f, ankle) -= drop;
+      height(f, toe) -= drop;
+    }
+  }
+  const auto belt = treadmill_belt(poses, body, in_place.frame_time);
+  ASSERT_TRUE(belt.has_value());
+  EXPECT_NEAR(length(*belt - *reference), 0.0, 0.15 * length(*reference));
 }
 
 TEST(Treadmill, CaptureThatTravelsStandsOrTurnsHasNoBelt) {
