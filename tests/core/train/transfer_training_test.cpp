@@ -188,29 +188,25 @@ TEST(Training, TransferNetAddsEachOptionalTermAtItsWeight) {
     EXPECT_NEAR(classified_steps[i].first - plain[i].first, 0.5 * term, 1e-4 * (1.0 + term));
   }
 
-  // The mix's loss enters at its weight; it draws its weights last, so the first step's other
-  // terms are the plain run's. Its cross-entropy against two labels is at least the smaller of
-  // the classifier's losses on one label each, so it is positive on a network that knows nothing.
-  TransferLossWeights mixed;
+  // Each loss on mixes enters at its weight. They draw their weights after every other term, so
+  // the first step's other terms are the plain run's. The classifier's cross-entropy against two
+  // labels is positive on a network that knows nothing; the posture loss on mixes has targets on
+  // the tiny set's grid (every content in every style), so it is above 0 too.
+  const auto expect_mix_term = [&](TransferLossWeights weights, const char* term_name, const char* parameter) {
+    SCOPED_TRACE(term_name);
+    const auto [steps, parameters] = two_steps(weights);
+    EXPECT_DOUBLE_EQ(parameters[parameter].get<double>(), 0.5);
+    const double term = named(steps[0].second, term_name);
+    ASSERT_GT(term, 1e-4);
+    EXPECT_TRUE(std::isfinite(term));
+    EXPECT_NEAR(steps[0].first - plain[0].first, 0.5 * term, 1e-4 * (1.0 + term));
+    EXPECT_NEAR(named(steps[0].second, "posture"), named(plain[0].second, "posture"), 1e-6);
+  };
+  TransferLossWeights mixed, mixed_posture;
   mixed.mix = 0.5;
-  const auto [mixed_steps, mixed_parameters] = two_steps(mixed);
-  EXPECT_DOUBLE_EQ(mixed_parameters["mix_weight"].get<double>(), 0.5);
-  const double mix_term = named(mixed_steps[0].second, "mix");
-  ASSERT_GT(mix_term, 1e-4);
-  EXPECT_TRUE(std::isfinite(mix_term));
-  EXPECT_NEAR(mixed_steps[0].first - plain[0].first, 0.5 * mix_term, 1e-4 * (1.0 + mix_term));
-  EXPECT_NEAR(named(mixed_steps[0].second, "posture"), named(plain[0].second, "posture"), 1e-6);
-
-  // The posture loss on mixes enters at its weight too, drawn after every other term; on the
-  // tiny set's grid (every content in every style) it has targets, so it is above 0.
-  TransferLossWeights mixed_posture;
   mixed_posture.mix_posture = 0.5;
-  const auto [mp_steps, mp_parameters] = two_steps(mixed_posture);
-  EXPECT_DOUBLE_EQ(mp_parameters["mix_posture_weight"].get<double>(), 0.5);
-  const double mp_term = named(mp_steps[0].second, "mix_posture");
-  ASSERT_GT(mp_term, 1e-4);
-  EXPECT_NEAR(mp_steps[0].first - plain[0].first, 0.5 * mp_term, 1e-4 * (1.0 + mp_term));
-  EXPECT_NEAR(named(mp_steps[0].second, "posture"), named(plain[0].second, "posture"), 1e-6);
+  expect_mix_term(mixed, "mix", "mix_weight");
+  expect_mix_term(mixed_posture, "mix_posture", "mix_posture_weight");
 
   // L_ctt as cross-entropy of f_delta(H)'s logits against the thresholded contacts: larger
   // than the squared difference of probabilities (which is at most 1 per frame and small
