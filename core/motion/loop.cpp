@@ -122,8 +122,8 @@ Clip cut_cycle(const Clip& repeated, const LoopCycle& cycle, int index) {
   // last keyframe (three.js, glTF viewers) then shows no seam where the input jumped a frame's
   // motion. A short cycle stays open: 11 frames (Babylon.js's Walking.glb at 10 fps) would play
   // 10% faster, its planted feet off their belt.
-  const bool close = !cycle.last_repeats_first && frames >= 2 && 1.0 / (frames - 1) <= kMostClosingSpeedUp;
-  const double source_per_frame = close ? static_cast<double>(cycle.frames) / (frames - 1) : 1.0;
+  const bool closing = !cycle.last_repeats_first && frames >= 2 && 1.0 / (frames - 1) <= kMostClosingSpeedUp;
+  const double source_per_frame = closing ? static_cast<double>(cycle.frames) / (frames - 1) : 1.0;
   PoseSequence poses;
   poses.frames = frames;
   poses.joints = all.joints;

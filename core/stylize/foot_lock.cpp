@@ -123,14 +123,15 @@ struct PinnedStance {
 };
 
 // Pins the foot of `slots` over each of `stances` whose decoded ankle is near the floor (every
-// one with `every_stance`):
+// one unless `labels` are f_delta's reading):
 // lowered to the planted clearance and held at its mean ground position, eased in and out over
-// the blend frames (with `pin_inside_only`, held still at its mean position only inside the
-// stance: the swings are then carry_swings'). Returns the stances pinned.
+// the blend frames (an edit's: held still at its mean position inside the stance only, the
+// swings then carry_swings'). Returns the stances pinned.
 std::vector<PinnedStance> pin_stances(std::vector<Vec3>* tracked, int frames, int joints,
                                       const std::vector<ContactSegment>& stances, const int slots[2],
-                                      const Floors& floors, double floor, bool every_stance, bool pin_inside_only) {
+                                      const Floors& floors, double floor, PlantedLabels labels) {
   const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
+  const bool every_stance = labels != PlantedLabels::kDecoded, pin_inside_only = labels == PlantedLabels::kEdited;
   std::vector<PinnedStance> pinned;
   for (const ContactSegment& segment : stances) {
     const int start = segment.begin, end = segment.end - 1;  // Inclusive, as the easing counts.
@@ -378,7 +379,6 @@ SwingProfiles swing_profiles(const std::vector<Vec3>& positions, int frames, con
 void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabels& planted,
                        const std::array<double, 2>& foot_lengths, PlantedLabels labels,
                        const SwingProfiles& content_swings) {
-  const bool edited = labels == PlantedLabels::kEdited;
   const int joints = static_cast<int>(feature_joint_names().size());
   const int feet[2][2] = {{feature_slot("Foot_L"), feature_slot("Toes_L")}, {feature_slot("Foot_R"), feature_slot("Toes_R")}};
   const auto at = [&](int f, int slot) -> Vec3& { return (*tracked)[static_cast<size_t>(f) * joints + slot]; };
@@ -389,9 +389,8 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
 
   for (int foot = 0; foot < 2; ++foot) {
     const std::vector<PinnedStance> pinned_stances =
-        pin_stances(tracked, frames, joints, contact_segments(planted, foot, frames), feet[foot], floors, floor,
-                    labels != PlantedLabels::kDecoded, edited);
-    if (edited) carry_swings(tracked, frames, joints, pinned_stances, feet[foot], floors, content_swings);
+        pin_stances(tracked, frames, joints, contact_segments(planted, foot, frames), feet[foot], floors, floor, labels);
+    if (labels == PlantedLabels::kEdited) carry_swings(tracked, frames, joints, pinned_stances, feet[foot], floors, content_swings);
     std::vector<ContactSegment> pinned;
     for (const PinnedStance& stance : pinned_stances) pinned.push_back(stance.segment);
     if (foot_lengths[foot] > 0) make_foot_rigid(tracked, frames, joints, feet[foot], floors, foot_lengths[foot]);

@@ -291,15 +291,20 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
   }
 
   // G(style, contact timing, trajectory): the motion with those three sources.
+  // A mix's weight of its first entry for each of `n` pairs, drawn uniformly: [n, 1].
+  static torch::Tensor mix_weights(std::mt19937& rng, int64_t n) {
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    std::vector<float> drawn(static_cast<size_t>(n));
+    for (float& w : drawn) w = uniform(rng);
+    return torch::tensor(drawn).view({n, 1});
+  }
+
   // The content in a mix of each pair's style clip and the next pair's (weights w and 1 - w per
   // pair, drawn from `rng`), timing and path the content's, decoded as the posture loss decodes;
   // the classifier's cross-entropy against the two labels in the same weights.
   torch::Tensor mix_loss(std::mt19937& rng, const Motion& c, const Motion& s, const torch::Tensor& styles) {
     const int64_t n = s.features.size(0);
-    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
-    std::vector<float> drawn(static_cast<size_t>(n));
-    for (float& w : drawn) w = uniform(rng);
-    const torch::Tensor w = torch::tensor(drawn).view({n, 1});
+    const torch::Tensor w = mix_weights(rng, n);
     const torch::Tensor first = net_->encode_style(s.features);
     nn::TransferCodes codes{w * first + (1 - w) * first.roll(1, 0),
                             net_->encode_contact_timing(contact_probability(c.hip), c.hip),
@@ -320,10 +325,7 @@ class TransferNetTrainer : public NetworkTrainer<nn::TransferNet> {
                                  const WindowBatch& style_batch) {
     const WindowBatch other_batch = data.sample_styles_for(rng, content_batch, std::max(weights_.paired_style, 0.7), 0.5);
     const int64_t n = style_batch.features.size(0);
-    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
-    std::vector<float> drawn(static_cast<size_t>(n));
-    for (float& w : drawn) w = uniform(rng);
-    const torch::Tensor w = torch::tensor(drawn).view({n, 1});
+    const torch::Tensor w = mix_weights(rng, n);
     const auto [first_target, first_found] = data.sample_matching(rng, pair_requests(content_batch, style_batch), Split::kTrain);
     const auto [other_target, other_found] = data.sample_matching(rng, pair_requests(content_batch, other_batch), Split::kTrain);
     const PostureMeasure& measure = posture_measure(data);
