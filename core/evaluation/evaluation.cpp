@@ -15,6 +15,7 @@
 #include "core/motion/bvh.h"
 #include "core/evaluation/adain_baseline.h"
 #include "core/evaluation/eval_pictures.h"
+#include "core/evaluation/example_eval.h"
 #include "core/evaluation/posture_classifier.h"
 #include "core/evaluation/other_rigs.h"
 #include "core/evaluation/proportions.h"
@@ -305,6 +306,30 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   if (options.limit > 0 && static_cast<int>(pairs.size()) > options.limit) pairs.resize(options.limit);
   first_pairing = std::min(first_pairing, pairs.size());
 
+  EvaluationReport report;
+  {
+    std::vector<ExampleClip> contents, styles;
+    for (const EvalClip& c : validation) {
+      if (named_with(c, options.content_prefix)) contents.push_back({&c.clip, c.style, c.content});
+      if (named_with(c, options.style_prefix)) styles.push_back({&c.clip, c.style, c.content});
+    }
+    const std::string of = options.style_prefix.empty() ? "" : " of " + options.style_prefix + "*";
+    for (const bool same_content : {false, true}) {
+      auto examples = evaluate_examples(
+          stylizer, posture, labels,
+          example_pairs(contents, styles, options.seed, options.pairings, options.limit, same_content),
+          (same_content ? "validation clips" + of + " of the content's motion" : "validation clips" + of),
+          options.requests_per_batch);
+      if (!examples.ok()) return examples.status();
+      report.examples.push_back(std::move(examples).value());
+    }
+  }
+  if (options.examples_only) {
+    report.pairs = static_cast<int>(report.examples[0].pairs);
+    report.seconds_taken = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return report;
+  }
+
   Table table(stylizer, &training, &posture);
   // Rows in the order of the table.
   const int style1 = table.row("Style 1.0", kOurs);
@@ -501,7 +526,6 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     if (progress) progress(static_cast<int>(last), static_cast<int>(pairs.size()));
   }
 
-  EvaluationReport report;
   if (options.contact_editing) {
     std::vector<EditingClip> contents;
     for (size_t p = 0; p < first_pairing; ++p) {
@@ -541,6 +565,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
 
 std::string EvaluationReport::markdown() const {
   std::ostringstream out;
+  if (rows.empty()) return example_markdown(examples);
   out.setf(std::ios::fixed);
   out << "| Experiment | Method | XZ (cm) | Angle (rad) | FMD | SA | SA (posture) | Ct P | Ct R | Fv |\n"
       << "|---|---|---|---|---|---|---|---|---|---|\n";
@@ -649,6 +674,7 @@ std::string EvaluationReport::markdown() const {
     out << r.foot_skating << " | " << r.planted_drift_cm << " | " << r.spread_cm << " |\n";
   }
   if (!editing.empty()) out << contact_editing_markdown(editing);
+  out << example_markdown(examples);
   if (!pictures.empty()) {
     out << "\nSome transfers drawn: the content, the output at default factors (style 1.0) and a real"
            " clip of the target style doing the same thing.\n\n";

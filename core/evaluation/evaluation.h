@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/evaluation/contact_editing_eval.h"
+#include "core/evaluation/example_eval.h"
 #include "core/stylize/stylizer.h"
 #include "core/train/dataset.h"
 
@@ -40,6 +41,9 @@ struct EvaluationOptions {
   // Clip files (BVH or glTF) of other rigs: the style experiment is repeated with every content
   // and style clip retargeted onto each (other_rigs.h).
   std::vector<std::string> other_rigs;
+  // Only the style clips as examples (example_eval.h): one transfer per pair, for judging how
+  // far style clips act without the whole table.
+  bool examples_only = false;
 };
 
 // One row of the table; sums until finish().
@@ -82,6 +86,7 @@ struct EvaluationReport {
   std::map<std::string, double> real_spread_by_style;  // posture_spread_cm of the real clips.
   int real_clips = 0;
   std::vector<ContactEditingRow> editing;  // Footstep insertion and switching legs.
+  std::vector<ExampleRow> examples;        // Style clips as examples.
   std::vector<std::string> pictures;       // Files written to EvaluationOptions::pictures_dir.
   int pairs = 0;
   double seconds_taken = 0;

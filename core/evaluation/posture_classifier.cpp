@@ -133,6 +133,16 @@ std::vector<double> PostureClassifier::probabilities(const std::vector<float>& s
   return p;
 }
 
+std::vector<double> PostureClassifier::standardised(const PoseFeatures& features) const {
+  const auto windows = posture_statistics(features);
+  if (windows.empty() || dimension_ == 0) return {};
+  std::vector<double> mean(dimension_, 0.0);
+  for (const auto& w : windows) {
+    for (int i = 0; i < dimension_; ++i) mean[i] += (w[i] - mean_[i]) * scale_[i] / windows.size();
+  }
+  return mean;
+}
+
 int PostureClassifier::classify(const PoseFeatures& features) const {
   const auto windows = posture_statistics(features);
   if (windows.empty() || classes_ == 0) return -1;

@@ -34,6 +34,10 @@ class PostureClassifier {
   // shorter than a window.
   int classify(const PoseFeatures& features) const;
 
+  // The clip's statistics averaged over its windows, standardised as the classifier reads them
+  // (each in units of its spread over the training windows); empty if shorter than a window.
+  std::vector<double> standardised(const PoseFeatures& features) const;
+
  private:
   std::vector<double> probabilities(const std::vector<float>& sample) const;
 
