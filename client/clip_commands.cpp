@@ -24,7 +24,7 @@ using nlohmann::json;
 
 const std::vector<std::string> kCommonFlags = {"--models", "--joint-map", "--threads", "-o",       "--server",
                                                "--api-key", "--timeout",   "--retries", "--up-axis", "--units",
-                                               "--rig",     "--channels"};
+                                               "--rig",     "--channels", "--refine-steps"};
 
 std::vector<std::string> with_common(std::vector<std::string> flags) {
   flags.insert(flags.end(), kCommonFlags.begin(), kCommonFlags.end());
@@ -33,7 +33,8 @@ std::vector<std::string> with_common(std::vector<std::string> flags) {
 
 const char* kWhereUsage =
     "  Where it runs: --server URL[,URL...] (or MOTIONSTYLE_SERVER) [--api-key KEY (or MOTIONSTYLE_API_KEY)]\n"
-    "  [--timeout SECONDS] [--retries N], or --local [--models DIR] [--threads N].\n"
+    "  [--timeout SECONDS] [--retries N], or --local [--models DIR] [--threads N] [--refine-steps N]\n"
+    "  (default 120: the posture fitted toward a style clip of the same kind of motion; 0: off).\n"
     "  Clips: BVH, or glTF 2.0 by extension (.glb, .gltf: the first skin's animation). An output ending\n"
     "  .glb is written as GLB (a copy of the input's file when that was a .glb), else as BVH.\n"
     "  --up-axis auto|y|z (auto: read off the body), --units auto|cm|m|mm|dm|in|ft|cmu|CM_PER_UNIT\n"
@@ -106,7 +107,13 @@ std::optional<Runner> open_runner(const std::string& command, Arguments& a) {
   if (a.has("--local")) {
     nn::configure_allocator();
     nn::configure_threads(threads);
-    auto stylizer = Stylizer::Load(a.get("--models", "models/default"));
+    StylizerOptions engine;
+    engine.refinement.steps = static_cast<int>(a.number("--refine-steps", kDefaultRefineSteps));
+    if (!a.error().empty()) return fail(command, a.error()), std::nullopt;
+    if (engine.refinement.steps < 0 || engine.refinement.steps > 1000) {
+      return fail(command, "--refine-steps must lie in [0, 1000]"), std::nullopt;
+    }
+    auto stylizer = Stylizer::Load(a.get("--models", "models/default"), engine);
     if (!stylizer.ok()) return fail(command, stylizer.message()), std::nullopt;
     r.stylizer = stylizer.value();
     return r;

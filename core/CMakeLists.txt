@@ -87,6 +87,7 @@ add_library(motionstyle_stylize
   stylize/contact_editing.cpp
   stylize/foot_lock.cpp
   stylize/path_correction.cpp
+  stylize/posture_refinement.cpp
   stylize/prepared_motion.cpp
   stylize/quality_report.cpp
   stylize/reconstruct.cpp
@@ -103,6 +104,7 @@ add_library(motionstyle_evaluation
   evaluation/adain_baseline.cpp
   evaluation/contact_editing_eval.cpp
   evaluation/eval_pictures.cpp
+  evaluation/example_eval.cpp
   evaluation/evaluation.cpp
   evaluation/filmstrip.cpp
   evaluation/posture_classifier.cpp

@@ -19,7 +19,7 @@ const char* kServerUsage =
     "                          [--api-key-file FILE] [--http-threads N] [--header-timeout-ms MS]\n"
     "                          [--body-timeout-ms MS] [--max-connections N]\n"
     "                          [--cors-origins ORIGIN[,ORIGIN...] | '*'] [--web-dir web/dist]\n"
-    "                          [--precision fp32|bf16|auto]\n"
+    "                          [--precision fp32|bf16|auto] [--refine-steps N]\n"
     "  Every flag can also be set as an environment variable: --max-batch is MOTIONSTYLE_MAX_BATCH.\n"
     "  MOTIONSTYLE_API_KEYS may hold comma-separated keys; --api-key-file one key per line.\n"
     "  Defaults: workers = cores, threads = 1 per worker, max-batch 16 windows, max-delay-ms 5,\n"
@@ -35,7 +35,10 @@ const char* kServerUsage =
     "  precision: the networks' arithmetic, default fp32; bf16 poses the body (the manifold's\n"
     "  batches of 4+ windows) under bfloat16 autocast, faster where the CPU has AVX512-BF16 or\n"
     "  AMX, with contacts and paths still decided in fp32 (answers move by under 1 mm on\n"
-    "  average, bench/RESULTS.md); auto takes bf16 where the CPU has it natively.\n";
+    "  average, bench/RESULTS.md); auto takes bf16 where the CPU has it natively.\n"
+    "  refine-steps: default 120; where the style is given as a clip of the same kind of motion as\n"
+    "  the content, the answer's posture is fitted toward that clip's for this many steps (a clip\n"
+    "  of a style the model never learnt then acts; about 0.6 s more per 3 s clip); 0: off.\n";
 
 namespace {
 
@@ -77,7 +80,7 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
                                           "--max-delay-ms", "--max-queue", "--max-body-mb", "--max-inflight-mb", "--request-timeout-ms",
                                           "--api-key-file", "--http-threads", "--header-timeout-ms",
                                           "--body-timeout-ms", "--max-connections", "--cors-origins", "--web-dir",
-                                          "--precision"};
+                                          "--precision", "--refine-steps"};
   for (const std::string& flag : flags) {
     if (const char* v = std::getenv(environment_name(flag).c_str())) values[flag] = v;
   }
@@ -100,7 +103,8 @@ Result<ServerConfig> parse_server_config(const std::vector<std::string>& args) {
       {"--http-threads", {&c.service.http_threads, 2, 4096}},
       {"--header-timeout-ms", {&c.service.header_timeout_ms, 100, 3600000}},
       {"--body-timeout-ms", {&c.service.body_timeout_ms, 100, 3600000}},
-      {"--max-connections", {&c.service.max_connections, 1, 1000000}}};
+      {"--max-connections", {&c.service.max_connections, 1, 1000000}},
+      {"--refine-steps", {&c.refine_steps, 0, 1000}}};
   for (const auto& [flag, target] : integers) {
     if (!values.count(flag)) continue;
     auto v = to_int(flag, values[flag], std::get<1>(target), std::get<2>(target));

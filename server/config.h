@@ -19,6 +19,9 @@ struct ServerConfig {
   int intra_op_threads = 1;  // Per worker: workers x threads should fit the cores.
   // The networks' arithmetic; auto takes bf16 where the CPU multiplies it natively.
   nn::Precision precision = nn::Precision::kFp32;
+  // Adam steps fitting a transfer's posture to its style clip, where the style is a clip of the
+  // same kind of motion (core/stylize/posture_refinement.h); 0: the network's answer alone.
+  int refine_steps = kDefaultRefineSteps;
   std::string api_key_file;
   std::string web_dir = "web/dist";  // The page at GET /, when it is built there.
   BatcherOptions batcher;

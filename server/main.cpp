@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   StylizerOptions engine;
   engine.max_batch = c.batcher.max_batch;
   engine.precision = c.precision;
+  engine.refinement.steps = c.refine_steps;
   auto stylizer = Stylizer::Load(c.models, engine);
   if (!stylizer.ok()) {
     spdlog::error("\"message\":\"{}\"", stylizer.message());

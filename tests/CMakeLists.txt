@@ -69,6 +69,7 @@ add_executable(motionstyle_stylize_tests
   core/stylize/foot_lock_test.cpp
   core/stylize/other_rigs_test.cpp
   core/stylize/path_correction_test.cpp
+  core/stylize/posture_refinement_test.cpp
   core/stylize/style_mix_test.cpp
   core/stylize/transfer_test.cpp
 )

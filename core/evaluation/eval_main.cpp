@@ -18,7 +18,9 @@ const char* kUsage =
     "                        [--no-path-correction] [--no-reversal] [--precision P]\n"
     "                        [--no-contact-editing] [--pictures DIR]\n"
     "                        [--contents-of PREFIX] [--style-clips-of PREFIX]\n"
-    "                        [--other-rigs FILE,FILE]\n"
+    "                        [--other-rigs FILE,FILE] [--examples-only] [--refine-steps N]\n"
+    "                        [--refine-rate F] [--refine-content-scale F] [--refine-offset-units F]\n"
+    "                        [--refine-leg-hold F] [--refine-motion-gate LOW HIGH] [--refine-named]\n"
     "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
     "  validation clip of at least S seconds (default 3) is cut to S seconds and restyled by\n"
     "  another validation clip of another style (--pairings N: N times, drawn with --seed and\n"
@@ -35,7 +37,10 @@ const char* kUsage =
     "  --contents-of, --style-clips-of: only validation clips whose names start with PREFIX\n"
     "  are contents, or style clips (one capture set's of several: PATH A,B and dataset-1_).\n"
     "  --other-rigs: clip files (BVH or glTF) of other rigs; the style experiment is repeated\n"
-    "  with every content and style clip retargeted onto each rig (rows \"Rig NAME\").\n";
+    "  with every content and style clip retargeted onto each rig (rows \"Rig NAME\").\n"
+    "  --examples-only: only the table of style clips as examples (how far each output moves\n"
+    "  toward its style clip). --refine-*: the engine's fit of each output's posture toward its\n"
+    "  style clip (core/stylize/refinement_options.h; off unless --refine-steps N > 0).\n";
 
 }  // namespace
 
@@ -67,7 +72,20 @@ int main(int argc, char** argv) {
     else if (a == "--no-foot-lock") engine.lock_feet = false;
     else if (a == "--no-path-correction") engine.keep_path = false;
     else if (a == "--no-reversal") engine.reverse_backward_motion = false;
+    else if (a == "--refine-steps" && has_value) engine.refinement.steps = std::stoi(argv[++i]);
+    else if (a == "--refine-rate" && has_value) engine.refinement.rate = std::stod(argv[++i]);
+    else if (a == "--refine-legs") engine.refinement.fit_legs = true;
+    else if (a == "--refine-named") engine.refinement.named_styles = true;
+    else if (a == "--refine-motion-gate" && i + 2 < argc) {
+      engine.refinement.other_motion_pull = std::stod(argv[++i]);
+      engine.refinement.same_motion_pull = std::stod(argv[++i]);
+    }
+    else if (a == "--refine-offset-units" && has_value) engine.refinement.content_offset_units = std::stod(argv[++i]);
+    else if (a == "--refine-leg-hold" && has_value) engine.refinement.leg_hold = std::stod(argv[++i]);
+    else if (a == "--refine-latent-weight" && has_value) engine.refinement.latent_weight = std::stod(argv[++i]);
+    else if (a == "--refine-content-scale" && has_value) engine.refinement.content_ratio_scale = std::stod(argv[++i]);
     else if (a == "--no-contact-editing") options.contact_editing = false;
+    else if (a == "--examples-only") options.examples_only = true;
     else if (a == "--pictures" && has_value) options.pictures_dir = argv[++i];
     else if (a == "--precision" && has_value) {
       auto p = nn::parse_precision(argv[++i]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -13,6 +14,7 @@
 #include "core/motion/resample.h"
 #include "core/stylize/limits.h"
 #include "core/stylize/path_correction.h"
+#include "core/stylize/posture_refinement.h"
 #include "core/stylize/stylizer_impl.h"
 
 namespace motionstyle {
@@ -40,6 +42,10 @@ struct TransferJob {
   const PreparedMotion* hip_from;     // Replaces the predicted hip when set.
   StyleFactors factors;
   double speed_scale;
+  // Posture statistics ([2, J, 3], PostureMeasure, over each clip's windows) of the target, of
+  // the content and of the style clips (weighted), for the refinement toward the style clip;
+  // undefined: the network's answer as it is.
+  torch::Tensor style_posture, content_posture, clip_posture;
 };
 
 torch::Tensor cyclic_rows(const torch::Tensor& rows, int64_t count) {
@@ -176,6 +182,7 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
   impl->options.precision = nn::resolve_precision(options.precision);
   impl->scaling.features = &impl->bundle->feature_stats();
   impl->scaling.hip_scale = impl->bundle->hip_scale();
+  impl->posture = std::make_shared<const PostureMeasure>(impl->bundle->feature_stats());
   // Gradients are never taken of the weights (contact editing differentiates with respect to
   // the hip velocity only), and nothing may be written to them from several threads.
   const std::vector<std::shared_ptr<torch::nn::Module>> modules{
@@ -234,6 +241,7 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
     if (!errors[i].ok()) return errors[i];
     impl->styles.emplace(files[i].stem().string(), std::move(*styles[i]));
   }
+  impl->posture_units = impl->style_posture_units();
   return std::shared_ptr<const Stylizer>(new Stylizer(std::move(impl)));
 }
 
@@ -322,8 +330,86 @@ torch::Tensor requested_hip(const Stylizer::Impl& impl, const TransferJob& job) 
   return torch::lerp(own, other, job.factors.trajectory).contiguous();
 }
 
-// The transfer network's decode of many jobs' windows as shared batches, then the manifold.
-std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const std::vector<TransferJob>& jobs) {
+// Whether a transfer toward `styles` is refined: by the engine's options, where the style is
+// given by a clip (a named style is one the networks learnt) or names too where asked.
+bool refines(const Stylizer::Impl& impl, const std::vector<ResolvedStyle>& styles) {
+  const RefinementOptions& o = impl.options.refinement;
+  if (o.steps <= 0) return false;
+  return o.named_styles || std::any_of(styles.begin(), styles.end(), [](const ResolvedStyle& s) { return !s.named; });
+}
+
+using CodesOf = std::function<const WindowCodes&(const ResolvedStyle&)>;
+std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const std::vector<TransferJob>& jobs,
+                                               std::vector<torch::Tensor>* postures = nullptr);
+
+// The postures each job in `refined` is fitted toward (posture_refinement.h): the content's
+// plus, per style entry (weighted), what that style does to the entry's own motion: the clip's
+// posture less the network's rendering of the clip in the content's style. A clip of another
+// motion (a wave as the style of a walk) thus gives its style, not its own arms' pose; of the
+// same motion, the target is near the clip itself. `styles[k]`: the entries of jobs[k].
+void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& refined,
+                         const std::vector<const std::vector<ResolvedStyle>*>& styles, const CodesOf& codes_of,
+                         std::vector<TransferJob>* jobs) {
+  if (refined.empty()) return;
+  std::vector<TransferJob> restyling;
+  for (size_t k : refined) {
+    const TransferJob& job = (*jobs)[k];
+    for (const ResolvedStyle& entry : *styles[k]) {
+      restyling.push_back({&entry.motion(), &codes_of(entry), job.content_codes->mean_style(), &codes_of(entry),
+                           &codes_of(entry), &entry.motion(), nullptr, {1, 0, 0}, 1.0, {}, {}, {}});
+    }
+  }
+  std::vector<torch::Tensor> restyled;
+  run_transfer_jobs(impl, restyling, &restyled);
+  size_t next = 0;
+  for (size_t k : refined) {
+    TransferJob& job = (*jobs)[k];
+    job.content_posture = impl.posture_of(*job.content);
+    job.style_posture = job.content_posture.clone();
+    job.clip_posture = torch::zeros_like(job.content_posture);
+    for (const ResolvedStyle& entry : *styles[k]) {
+      const torch::Tensor clip = impl.posture_of(entry.motion());
+      job.style_posture.add_(clip - restyled[next++], entry.weight);
+      job.clip_posture.add_(clip, entry.weight);
+    }
+  }
+}
+
+// The transfer network's latents of every job's windows, moved toward each job's style posture
+// (posture_refinement.h) where the engine's options ask for it.
+torch::Tensor refined_latents(const Stylizer::Impl& impl, const std::vector<TransferJob>& jobs,
+                              const torch::Tensor& hip, const torch::Tensor& latent) {
+  const RefinementOptions& options = impl.options.refinement;
+  const bool any = std::any_of(jobs.begin(), jobs.end(), [](const TransferJob& j) { return j.style_posture.defined(); });
+  if (options.steps <= 0 || !any) return latent;
+  std::vector<torch::Tensor> style, strength, pull;
+  for (const TransferJob& job : jobs) {
+    const int64_t n = job.content->plan.count();
+    if (!job.style_posture.defined()) {  // Nothing to fit: a goal of the decoded posture itself.
+      style.push_back(torch::zeros({n, 2, impl.posture_units.size(1), 3}));
+      strength.push_back(torch::zeros({n}));
+      pull.push_back(torch::zeros({n, impl.posture_units.size(1)}));
+      continue;
+    }
+    const torch::Tensor joints = style_pull(job.content_posture, job.clip_posture, impl.posture_units, options);
+    style.push_back(job.style_posture.unsqueeze(0).expand({n, -1, -1, -1}));
+    strength.push_back(torch::full({n}, job.factors.style * same_motion(joints, options)));
+    pull.push_back(joints.unsqueeze(0).expand({n, -1}));
+  }
+  const torch::Tensor all_style = torch::cat(style, 0), all_strength = torch::cat(strength, 0), all_pull = torch::cat(pull, 0);
+  nn::Manifold manifold = impl.bundle->manifold();
+  return impl.in_batches(hip.size(0), Stylizer::Impl::PassKind::kDecides, [&](int64_t begin, int64_t end) {
+    return std::vector<torch::Tensor>{refine_latents(*manifold, *impl.posture, impl.posture_units, hip.slice(0, begin, end),
+                                                     latent.slice(0, begin, end), all_style.slice(0, begin, end),
+                                                     all_strength.slice(0, begin, end), all_pull.slice(0, begin, end),
+                                                     options)};
+  })[0];
+}
+
+// The transfer network's decode of many jobs' windows as shared batches, then the manifold;
+// with `postures`, also each job's decoded posture statistics averaged over its windows.
+std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const std::vector<TransferJob>& jobs,
+                                               std::vector<torch::Tensor>* postures) {
   std::vector<torch::Tensor> style, timing, trajectory, replaced_hip;
   std::vector<int64_t> replaced_rows;
   int64_t rows = 0;
@@ -359,12 +445,14 @@ std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const
     h.slice(2, 0, 3).mul_(job.speed_scale);
     row += n;
   }
-  const torch::Tensor features = impl.decode_manifold(hip, decoded[1]);
+  const torch::Tensor latent = refined_latents(impl, jobs, hip, decoded[1]);
+  const torch::Tensor features = impl.decode_manifold(hip, latent);
   std::vector<GeneratedMotion> out;
   row = 0;
   for (const TransferJob& job : jobs) {
     const int64_t n = job.content->plan.count();
     out.push_back(impl.blend(job.content->plan, features.slice(0, row, row + n), hip.slice(0, row, row + n)));
+    if (postures) postures->push_back(impl.posture->statistics(features.slice(0, row, row + n)).mean(0));
     row += n;
   }
   return out;
@@ -443,18 +531,24 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
   const std::vector<WindowCodes> codes = impl_->encode(motions);
 
   std::vector<TransferJob> jobs;
+  std::vector<const std::vector<ResolvedStyle>*> job_styles;
+  std::vector<size_t> refined;
+  const CodesOf codes_of = [&](const ResolvedStyle& s) -> const WindowCodes& {
+    return s.named ? s.named->codes : codes[index.at(s.clip.get())];
+  };
   for (size_t i : runnable) {
     const Prepared& p = prepared[i];
-    const auto codes_of = [&](const ResolvedStyle& s) -> const WindowCodes& {
-      return s.named ? s.named->codes : codes[index.at(s.clip.get())];
-    };
     const ResolvedStyle& lead = leading_style(p.style);
     const WindowCodes* target = &codes_of(lead);
     const WindowCodes* trajectory = p.trajectory ? &codes[index.at(p.trajectory.get())] : target;
     const PreparedMotion* trajectory_motion = p.trajectory ? p.trajectory.get() : &lead.motion();
     jobs.push_back({p.content.get(), &codes[index.at(p.content.get())], target_style_code(p.style, codes_of), target,
-                    trajectory, trajectory_motion, p.hip_from.get(), requests[i].factors, requests[i].speed_scale});
+                    trajectory, trajectory_motion, p.hip_from.get(), requests[i].factors, requests[i].speed_scale,
+                    {}, {}, {}});
+    job_styles.push_back(&p.style);
+    if (refines(*impl_, p.style)) refined.push_back(jobs.size() - 1);
   }
+  set_posture_targets(*impl_, refined, job_styles, codes_of, &jobs);
   const std::vector<GeneratedMotion> generated = run_transfer_jobs(*impl_, jobs);
   for (size_t k = 0; k < runnable.size(); ++k) {
     const Prepared& p = prepared[runnable[k]];
@@ -494,17 +588,22 @@ Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateReque
     }
   }
   const std::vector<WindowCodes> codes = impl_->encode(motions);
-  const auto codes_of = [&](const ResolvedStyle& s) -> const WindowCodes& {
+  const CodesOf codes_of = [&](const ResolvedStyle& s) -> const WindowCodes& {
     return s.named ? s.named->codes : codes[index.at(s.clip.get())];
   };
   const ResolvedStyle& lead = leading_style(target.value());
   const WindowCodes& target_codes = codes_of(lead);
   const torch::Tensor target_style = target_style_code(target.value(), codes_of);
   std::vector<TransferJob> jobs;
+  std::vector<const std::vector<ResolvedStyle>*> job_styles;
+  std::vector<size_t> refined;
   for (const StyleFactors& f : request.steps) {
     jobs.push_back({content.value().get(), &codes[0], target_style, &target_codes, &target_codes, &lead.motion(),
-                    nullptr, f, request.speed_scale});
+                    nullptr, f, request.speed_scale, {}, {}, {}});
+    job_styles.push_back(&target.value());
+    if (refines(*impl_, target.value())) refined.push_back(jobs.size() - 1);
   }
+  set_posture_targets(*impl_, refined, job_styles, codes_of, &jobs);
   std::vector<StylizedMotion> out;
   const std::vector<GeneratedMotion> generated = run_transfer_jobs(*impl_, jobs);
   for (size_t k = 0; k < generated.size(); ++k) {

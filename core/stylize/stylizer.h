@@ -18,6 +18,7 @@
 #include "core/motion/skeleton.h"
 #include "core/motion/status.h"
 #include "core/nn/precision.h"
+#include "core/stylize/refinement_options.h"
 
 namespace motionstyle {
 
@@ -156,6 +157,8 @@ struct StylizerOptions {
   bool reverse_backward_motion = true;
   // The networks' arithmetic (core/nn/precision.h); Load turns kAuto into what the CPU has.
   nn::Precision precision = nn::Precision::kFp32;
+  // Each transfer's posture fitted toward its style clip's (core/stylize/posture_refinement.h).
+  RefinementOptions refinement;
 };
 
 class Stylizer {

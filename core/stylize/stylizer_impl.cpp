@@ -128,6 +128,16 @@ std::vector<torch::Tensor> Stylizer::Impl::encode_latents(const std::vector<cons
   return split_by_motion(latents, motions);
 }
 
+torch::Tensor Stylizer::Impl::posture_of(const PreparedMotion& motion) const {
+  return posture->statistics(feature_windows(motion)).mean(0);
+}
+
+torch::Tensor Stylizer::Impl::style_posture_units() const {
+  std::vector<torch::Tensor> windows;
+  for (const auto& [name, style] : styles) windows.push_back(posture->statistics(feature_windows(*style.motion)));
+  return torch::cat(windows, 0).std(0, /*unbiased=*/false).clamp_min(0.5);
+}
+
 torch::Tensor Stylizer::Impl::decode_manifold(const torch::Tensor& hip, const torch::Tensor& latent) const {
   nn::Manifold manifold = bundle->manifold();
   return in_batches(hip.size(0), PassKind::kPoses, [&](int64_t begin, int64_t end) {

@@ -11,6 +11,7 @@
 #include "core/stylize/foot_lock.h"
 #include "core/stylize/prepared_motion.h"
 #include "core/stylize/stylizer.h"
+#include "core/train/posture_loss.h"
 
 namespace motionstyle {
 
@@ -32,6 +33,16 @@ struct Stylizer::Impl {
   ModelScaling scaling;
   StylizerOptions options;
   std::map<std::string, NamedStyle> styles;
+  std::shared_ptr<const PostureMeasure> posture;
+  torch::Tensor posture_units;  // [2, J, 3]: see posture_refinement.h.
+
+  // Per joint and axis, the mean and spread of `motion`'s local positions averaged over its
+  // windows (PostureMeasure): [2, J, 3], cm.
+  torch::Tensor posture_of(const PreparedMotion& motion) const;
+  // How much each of those statistics varies over the windows of the bundled style clips,
+  // floored at 0.5 cm: the refinement weighs each difference in these units, as a judge that
+  // standardises its inputs reads them (a lean of 2 cm counts as much as a hand's 10).
+  torch::Tensor style_posture_units() const;
 
   Result<std::shared_ptr<const PreparedMotion>> prepare(const MotionInput& input) const;
 

@@ -23,9 +23,16 @@ PostureMeasure::PostureMeasure(const NormalizationStats& features) {
   position_std_ = tensor(features.std());
 }
 
-torch::Tensor PostureMeasure::statistics(const torch::Tensor& features) const {
-  const torch::Tensor cm = positions_of(features) * position_std_ + position_mean_;  // [B, T, J, 3]
+torch::Tensor PostureMeasure::positions_cm(const torch::Tensor& features) const {
+  return positions_of(features) * position_std_ + position_mean_;
+}
+
+torch::Tensor PostureMeasure::statistics_of_positions(const torch::Tensor& cm) {
   return torch::stack({cm.mean(1), cm.std(1, /*unbiased=*/false)}, 1);
+}
+
+torch::Tensor PostureMeasure::statistics(const torch::Tensor& features) const {
+  return statistics_of_positions(positions_cm(features));
 }
 
 torch::Tensor within_group_spread(const torch::Tensor& statistics, const torch::Tensor& group,

@@ -18,6 +18,10 @@ class PostureMeasure {
   // Normalised features [B, T, F] -> [B, 2, J, 3]: per joint and axis, the mean and the
   // standard deviation over time of the local-frame position, in cm.
   torch::Tensor statistics(const torch::Tensor& features) const;
+  // Normalised features [B, T, F] -> each joint's local-frame position per frame [B, T, J, 3], cm.
+  torch::Tensor positions_cm(const torch::Tensor& features) const;
+  // Those positions -> the statistics as statistics() gives them.
+  static torch::Tensor statistics_of_positions(const torch::Tensor& positions_cm);
 
  private:
   torch::Tensor position_mean_, position_std_;  // [1, 1, J, 3] each.

@@ -84,7 +84,11 @@ TEST(RemoteCommands, AStyleMixOfNamesAndClipsRunsOnTheServerAndInProcessAlike) {
                                              "--style-mix", mix};
   std::vector<std::string> remote = transfer, local = transfer;
   remote.insert(remote.end(), {"-o", dir + "/mix_remote.bvh", "--server", server_url()});
-  local.insert(local.end(), {"-o", dir + "/mix_local.bvh", "--local", "--models", source_path("models/default")});
+  // One intra-op thread, as each of the server's workers has: the fit toward the style clip
+  // (posture_refinement.h) carries float rounding on through its steps, and another thread
+  // count's answer differs by up to 2 degrees.
+  local.insert(local.end(), {"-o", dir + "/mix_local.bvh", "--local", "--threads", "1", "--models",
+                             source_path("models/default")});
   ASSERT_EQ(run_client(remote, dir + "/o", dir + "/e"), 0) << read_text(dir + "/e");
   ASSERT_EQ(run_client(local, dir + "/o", dir + "/e"), 0) << read_text(dir + "/e");
   auto a = parse_bvh(read_text(dir + "/mix_remote.bvh")), b = parse_bvh(read_text(dir + "/mix_local.bvh"));

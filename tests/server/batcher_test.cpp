@@ -14,7 +14,12 @@ namespace {
 using namespace std::chrono_literals;
 
 std::shared_ptr<const Stylizer> stylizer() {
-  static const auto kStylizer = Stylizer::Load(testing::source_path("models/default"), {16, 20}).value();
+  static const auto kStylizer = [] {
+    StylizerOptions options;
+    options.max_batch = 16;
+    options.overlap = 20;
+    return Stylizer::Load(testing::source_path("models/default"), options).value();
+  }();
   return kStylizer;
 }
 

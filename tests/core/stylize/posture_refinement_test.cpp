@@ -1,0 +1,105 @@
+// Example-based refinement (core/stylize/posture_refinement.h): the transfer's posture fitted
+// toward its style clip, on the bundled models and real clips.
+#include <gtest/gtest.h>
+
+#include "core/evaluation/posture_classifier.h"
+#include "stylizer_test_support.h"
+
+namespace motionstyle::testing {
+namespace {
+
+constexpr const char* kWalk = "dataset-2_walk_normal_001";
+// A style of dataset 1 that the bundled models (dataset 2's seven styles) never learnt.
+constexpr const char* kAngryWalk = "dataset-1_walk_angry_001";
+
+const Stylizer& refining_stylizer() {
+  static const std::shared_ptr<const Stylizer> kStylizer = [] {
+    StylizerOptions options;
+    options.refinement.steps = 120;
+    auto s = Stylizer::Load(source_path("models/default"), options);
+    if (!s.ok()) throw std::runtime_error(s.message());
+    return s.value();
+  }();
+  return *kStylizer;
+}
+
+// Root mean square difference, cm, of two clips' posture statistics (per joint, the mean and
+// spread of its local position) averaged over their 2 s windows.
+double posture_distance(const Clip& a, const Clip& b) {
+  const auto mean_statistics = [](const Clip& clip) {
+    const auto windows = posture_statistics(analysed(clip).features);
+    std::vector<double> mean(windows.at(0).size(), 0.0);
+    for (const auto& w : windows)
+      for (size_t i = 0; i < w.size(); ++i) mean[i] += w[i] / windows.size();
+    return mean;
+  };
+  const std::vector<double> x = mean_statistics(a), y = mean_statistics(b);
+  double sum = 0;
+  for (size_t i = 0; i < x.size(); ++i) sum += (x[i] - y[i]) * (x[i] - y[i]);
+  return std::sqrt(sum / x.size());
+}
+
+TransferRequest by_clip(const char* content, const char* style, StyleFactors factors = {}) {
+  return {sample_input(content), {sample_input(style), ""}, std::nullopt, std::nullopt, factors, 1.0};
+}
+
+TEST(PostureRefinement, AClipOfAStyleNeverLearntMovesThePostureTowardIt) {
+  auto plain = bundled_stylizer().transfer(by_clip(kWalk, kAngryWalk));
+  auto refined = refining_stylizer().transfer(by_clip(kWalk, kAngryWalk));
+  ASSERT_TRUE(plain.ok() && refined.ok()) << plain.message() << refined.message();
+  const Clip style = load_sample(kAngryWalk), content = load_sample(kWalk);
+  const double before = posture_distance(content, style);
+  const double closed_plain = 1 - posture_distance(plain.value().clip, style) / before;
+  const double closed_refined = 1 - posture_distance(refined.value().clip, style) / before;
+  std::printf("posture distance to the angry clip %.2f cm; closed: %.2f by the network, %.2f refined\n", before,
+              closed_plain, closed_refined);
+  EXPECT_GT(closed_refined, closed_plain + 0.1);
+}
+
+TEST(PostureRefinement, KeepsTheContentsContactsAndPath) {
+  auto plain = bundled_stylizer().transfer(by_clip(kWalk, kAngryWalk));
+  auto refined = refining_stylizer().transfer(by_clip(kWalk, kAngryWalk));
+  ASSERT_TRUE(plain.ok() && refined.ok()) << plain.message() << refined.message();
+  const ClipAnalysis content = analysed(load_sample(kWalk)), out = analysed(refined.value().clip);
+  const ContactChangeCounts counts = count_contact_changes(out.contacts, content.contacts);
+  EXPECT_GE(counts.precision(), 0.95);
+  EXPECT_GE(counts.recall(), 0.95);
+  // The hip velocity is not refined: the path is the network's, within the foot lock's reach.
+  const double plain_error = trajectory_error(analysed(plain.value().clip).root, content.root).xz_cm;
+  EXPECT_LT(trajectory_error(out.root, content.root).xz_cm, plain_error + 1.0);
+}
+
+TEST(PostureRefinement, AClipOfAnotherMotionLendsItsStyleNotItsPose) {
+  // A wave as the style of a walk: fitted toward the clip itself, its raised arms would leak
+  // into the walk; the target is the walk plus what the style does to the wave.
+  constexpr const char* kWave = "dataset-2_wave-both-hands_feminine_005";
+  auto plain = bundled_stylizer().transfer(by_clip(kWalk, kWave));
+  auto refined = refining_stylizer().transfer(by_clip(kWalk, kWave));
+  ASSERT_TRUE(plain.ok() && refined.ok()) << plain.message() << refined.message();
+  // The hands' mean height over the hips, cm, averaged over both hands and all frames.
+  const auto hand_height = [](const Clip& clip) {
+    const GlobalPoses poses = forward_kinematics(clip);
+    const int hips = clip.skeleton->find("Hips");
+    const int hands[2] = {clip.skeleton->find("Hand_L"), clip.skeleton->find("Hand_R")};
+    double sum = 0;
+    for (int f = 0; f < poses.frames; ++f)
+      for (int hand : hands) sum += poses.position(f, hand).y - poses.position(f, hips).y;
+    return sum / (2.0 * poses.frames);
+  };
+  const double wave = hand_height(load_sample(kWave)), walk = hand_height(plain.value().clip);
+  std::printf("hands over the hips: wave %.1f cm, walk %.1f cm, refined walk %.1f cm\n", wave, walk,
+              hand_height(refined.value().clip));
+  ASSERT_GT(wave - walk, 10.0);
+  EXPECT_LT(std::abs(hand_height(refined.value().clip) - walk), 0.1 * (wave - walk));
+}
+
+TEST(PostureRefinement, AtStyleZeroTheAnswerIsTheNetworksAlone) {
+  // The goal is the decoded posture moved `style` of the way: at 0 there is nothing to fit.
+  auto plain = bundled_stylizer().transfer(by_clip(kWalk, kAngryWalk, {0, 0, 0}));
+  auto refined = refining_stylizer().transfer(by_clip(kWalk, kAngryWalk, {0, 0, 0}));
+  ASSERT_TRUE(plain.ok() && refined.ok()) << plain.message() << refined.message();
+  EXPECT_LT(mean_pose_distance(plain.value().clip, refined.value().clip), 1e-3);
+}
+
+}  // namespace
+}  // namespace motionstyle::testing
