@@ -160,23 +160,20 @@ std::string example_markdown(const std::vector<ExampleRow>& rows) {
     out << " | " << r.contacts.precision() << " | " << r.contacts.recall() << " | " << r.skating << " | "
         << r.content_skating << " |\n";
   }
+  // One table per row and figure: each style clip's style, its value and (pairs).
+  const auto by_style = [&](const std::string& title, const std::map<std::string, std::pair<double, long>>& values) {
+    if (values.empty()) return;
+    out << "\n" << title << ":\n\n|";
+    for (const auto& [style, v] : values) out << " " << style << " |";
+    out << "\n|";
+    for (size_t i = 0; i < values.size(); ++i) out << "---|";
+    out << "\n|";
+    for (const auto& [style, v] : values) out << " " << v.first << " (" << v.second << ") |";
+    out << "\n";
+  };
   for (const ExampleRow& r : rows) {
-    if (r.closed_by_style.empty()) continue;
-    out << "\n" << r.name << ", distance closed by style clip's style:\n\n|";
-    for (const auto& [style, v] : r.closed_by_style) out << " " << style << " |";
-    out << "\n|";
-    for (size_t i = 0; i < r.closed_by_style.size(); ++i) out << "---|";
-    out << "\n|";
-    for (const auto& [style, v] : r.closed_by_style) out << " " << v.first << " (" << v.second << ") |";
-    out << "\n";
-    if (r.posture_by_style.empty()) continue;
-    out << "\n" << r.name << ", SA (posture) by style clip's style:\n\n|";
-    for (const auto& [style, v] : r.posture_by_style) out << " " << style << " |";
-    out << "\n|";
-    for (size_t i = 0; i < r.posture_by_style.size(); ++i) out << "---|";
-    out << "\n|";
-    for (const auto& [style, v] : r.posture_by_style) out << " " << v.first << " (" << v.second << ") |";
-    out << "\n";
+    by_style(r.name + ", distance closed by style clip's style", r.closed_by_style);
+    by_style(r.name + ", SA (posture) by style clip's style", r.posture_by_style);
   }
   return out.str();
 }
