@@ -10,5 +10,9 @@ constexpr int kMaxEditIterations = 2000;  // Contact editing's optimiser steps, 
 constexpr double kMaxEditWeight = 1e4;    // Contact editing's lambda and sigma, in [0, this].
 constexpr int kMaxInterpolationSteps = 64;
 constexpr int kMaxBatchWindows = 256;     // Windows in one forward pass.
+// A content of more windows (about 50 s at 30 fps) is not fitted toward its style clip
+// (posture_refinement.h): 120 steps cost about 0.3 s per window on one core, and a 10 min clip's
+// fit would outlast a request's time limit.
+constexpr int kMostRefinedWindows = 40;
 
 }  // namespace motionstyle::limits

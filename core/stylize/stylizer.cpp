@@ -380,30 +380,35 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
 torch::Tensor refined_latents(const Stylizer::Impl& impl, const std::vector<TransferJob>& jobs,
                               const torch::Tensor& hip, const torch::Tensor& latent) {
   const RefinementOptions& options = impl.options.refinement;
-  const bool any = std::any_of(jobs.begin(), jobs.end(), [](const TransferJob& j) { return j.style_posture.defined(); });
-  if (options.steps <= 0 || !any) return latent;
+  if (options.steps <= 0) return latent;
+  // Only the rows of the jobs with something to fit go through the fit.
+  std::vector<int64_t> rows;
   std::vector<torch::Tensor> style, strength, pull;
+  int64_t first = 0;
   for (const TransferJob& job : jobs) {
     const int64_t n = job.content->plan.count();
-    if (!job.style_posture.defined()) {  // Nothing to fit: a goal of the decoded posture itself.
-      style.push_back(torch::zeros({n, 2, impl.posture_units.size(1), 3}));
-      strength.push_back(torch::zeros({n}));
-      pull.push_back(torch::zeros({n, impl.posture_units.size(1)}));
-      continue;
-    }
+    first += n;
+    if (!job.style_posture.defined() || n > limits::kMostRefinedWindows) continue;
     const torch::Tensor joints = style_pull(job.content_posture, job.clip_posture, impl.posture_units, options);
+    const double share = job.factors.style * same_motion(joints, options);
+    if (share <= 0) continue;
+    for (int64_t r = first - n; r < first; ++r) rows.push_back(r);
     style.push_back(job.style_posture.unsqueeze(0).expand({n, -1, -1, -1}));
-    strength.push_back(torch::full({n}, job.factors.style * same_motion(joints, options)));
+    strength.push_back(torch::full({n}, share));
     pull.push_back(joints.unsqueeze(0).expand({n, -1}));
   }
+  if (rows.empty()) return latent;
+  const torch::Tensor index = torch::tensor(rows, torch::kInt64);
+  const torch::Tensor fit_hip = hip.index_select(0, index), fit_latent = latent.index_select(0, index);
   const torch::Tensor all_style = torch::cat(style, 0), all_strength = torch::cat(strength, 0), all_pull = torch::cat(pull, 0);
   nn::Manifold manifold = impl.bundle->manifold();
-  return impl.in_batches(hip.size(0), Stylizer::Impl::PassKind::kDecides, [&](int64_t begin, int64_t end) {
-    return std::vector<torch::Tensor>{refine_latents(*manifold, *impl.posture, impl.posture_units, hip.slice(0, begin, end),
-                                                     latent.slice(0, begin, end), all_style.slice(0, begin, end),
-                                                     all_strength.slice(0, begin, end), all_pull.slice(0, begin, end),
-                                                     options)};
+  const torch::Tensor fitted = impl.in_batches(fit_hip.size(0), Stylizer::Impl::PassKind::kDecides, [&](int64_t begin, int64_t end) {
+    return std::vector<torch::Tensor>{refine_latents(*manifold, *impl.posture, impl.posture_units,
+                                                     fit_hip.slice(0, begin, end), fit_latent.slice(0, begin, end),
+                                                     all_style.slice(0, begin, end), all_strength.slice(0, begin, end),
+                                                     all_pull.slice(0, begin, end), options)};
   })[0];
+  return latent.index_copy(0, index, fitted);
 }
 
 // The transfer network's decode of many jobs' windows as shared batches, then the manifold;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/evaluation/posture_classifier.h"
+#include "core/motion/clip.h"
 #include "stylizer_test_support.h"
 
 namespace motionstyle::testing {
@@ -91,6 +92,25 @@ TEST(PostureRefinement, AClipOfAnotherMotionLendsItsStyleNotItsPose) {
               hand_height(refined.value().clip));
   ASSERT_GT(wave - walk, 10.0);
   EXPECT_LT(std::abs(hand_height(refined.value().clip) - walk), 0.1 * (wave - walk));
+}
+
+TEST(PostureRefinement, AContentTooLongToFitInTimeIsTheNetworksAlone) {
+  // The walk played forwards and backwards in turn, seven times: over 60 s, past
+  // limits::kMostRefinedWindows windows.
+  Clip walk = load_sample(kWalk);
+  const Clip back = time_reversed(walk);
+  const size_t once = walk.values.size();
+  for (int k = 1; k < 7; ++k) {
+    const Clip& next = k % 2 ? back : load_sample(kWalk);
+    walk.values.insert(walk.values.end(), next.values.begin(), next.values.begin() + once);
+  }
+  walk.frames *= 7;
+  ASSERT_GT(walk.frames * walk.frame_time, 60.0);
+  TransferRequest request{{walk, {}}, {sample_input(kAngryWalk), ""}, std::nullopt, std::nullopt, {}, 1.0};
+  auto plain = bundled_stylizer().transfer(request);
+  auto refined = refining_stylizer().transfer(request);
+  ASSERT_TRUE(plain.ok() && refined.ok()) << plain.message() << refined.message();
+  EXPECT_LT(mean_pose_distance(plain.value().clip, refined.value().clip), 1e-3);
 }
 
 TEST(PostureRefinement, AtStyleZeroTheAnswerIsTheNetworksAlone) {
