@@ -42,10 +42,11 @@ struct TransferJob {
   const PreparedMotion* hip_from;     // Replaces the predicted hip when set.
   StyleFactors factors;
   double speed_scale;
-  // Posture statistics ([2, J, 3], PostureMeasure, over each clip's windows) of the target, of
-  // the content and of the style clips (weighted), for the refinement toward the style clip;
-  // undefined: the network's answer as it is.
-  torch::Tensor style_posture, content_posture, clip_posture;
+  // The refinement toward the style clip: the target posture statistics ([2, J, 3],
+  // PostureMeasure, over the windows; undefined: the network's answer as it is), the per-joint
+  // pull ([J], style_pull) and the share of the way the fit goes (style factor x same_motion).
+  torch::Tensor style_posture, fit_pull;
+  double fit_share = 0;
 };
 
 torch::Tensor cyclic_rows(const torch::Tensor& rows, int64_t count) {
@@ -350,27 +351,39 @@ std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const
 void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& refined,
                          const std::vector<const std::vector<ResolvedStyle>*>& styles, const CodesOf& codes_of,
                          std::vector<TransferJob>* jobs) {
-  if (refined.empty()) return;
-  std::vector<TransferJob> restyling;
+  const RefinementOptions& options = impl.options.refinement;
+  // Which jobs have something to fit, decided before the network renders any clip for them.
+  std::vector<size_t> fitted;
+  std::vector<torch::Tensor> content_postures;
   for (size_t k : refined) {
+    TransferJob& job = (*jobs)[k];
+    if (job.content->plan.count() > limits::kMostRefinedWindows) continue;
+    const torch::Tensor content = impl.posture_of(*job.content);
+    torch::Tensor clip = torch::zeros_like(content);
+    for (const ResolvedStyle& entry : *styles[k]) clip.add_(impl.posture_of(entry.motion()), entry.weight);
+    job.fit_pull = style_pull(content, clip, impl.posture_units, options);
+    job.fit_share = job.factors.style * same_motion(job.fit_pull, options);
+    if (job.fit_share <= 0) continue;
+    fitted.push_back(k);
+    content_postures.push_back(content);
+  }
+  if (fitted.empty()) return;
+  std::vector<TransferJob> restyling;
+  for (size_t k : fitted) {
     const TransferJob& job = (*jobs)[k];
     for (const ResolvedStyle& entry : *styles[k]) {
       restyling.push_back({&entry.motion(), &codes_of(entry), job.content_codes->mean_style(), &codes_of(entry),
-                           &codes_of(entry), &entry.motion(), nullptr, {1, 0, 0}, 1.0, {}, {}, {}});
+                           &codes_of(entry), &entry.motion(), nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
     }
   }
   std::vector<torch::Tensor> restyled;
   run_transfer_jobs(impl, restyling, &restyled);
   size_t next = 0;
-  for (size_t k : refined) {
-    TransferJob& job = (*jobs)[k];
-    job.content_posture = impl.posture_of(*job.content);
-    job.style_posture = job.content_posture.clone();
-    job.clip_posture = torch::zeros_like(job.content_posture);
-    for (const ResolvedStyle& entry : *styles[k]) {
-      const torch::Tensor clip = impl.posture_of(entry.motion());
-      job.style_posture.add_(clip - restyled[next++], entry.weight);
-      job.clip_posture.add_(clip, entry.weight);
+  for (size_t i = 0; i < fitted.size(); ++i) {
+    TransferJob& job = (*jobs)[fitted[i]];
+    job.style_posture = content_postures[i].clone();
+    for (const ResolvedStyle& entry : *styles[fitted[i]]) {
+      job.style_posture.add_(impl.posture_of(entry.motion()) - restyled[next++], entry.weight);
     }
   }
 }
@@ -388,14 +401,11 @@ torch::Tensor refined_latents(const Stylizer::Impl& impl, const std::vector<Tran
   for (const TransferJob& job : jobs) {
     const int64_t n = job.content->plan.count();
     first += n;
-    if (!job.style_posture.defined() || n > limits::kMostRefinedWindows) continue;
-    const torch::Tensor joints = style_pull(job.content_posture, job.clip_posture, impl.posture_units, options);
-    const double share = job.factors.style * same_motion(joints, options);
-    if (share <= 0) continue;
+    if (!job.style_posture.defined()) continue;  // Nothing to fit (set_posture_targets).
     for (int64_t r = first - n; r < first; ++r) rows.push_back(r);
     style.push_back(job.style_posture.unsqueeze(0).expand({n, -1, -1, -1}));
-    strength.push_back(torch::full({n}, share));
-    pull.push_back(joints.unsqueeze(0).expand({n, -1}));
+    strength.push_back(torch::full({n}, job.fit_share));
+    pull.push_back(job.fit_pull.unsqueeze(0).expand({n, -1}));
   }
   if (rows.empty()) return latent;
   const torch::Tensor index = torch::tensor(rows, torch::kInt64);
@@ -549,7 +559,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
     const PreparedMotion* trajectory_motion = p.trajectory ? p.trajectory.get() : &lead.motion();
     jobs.push_back({p.content.get(), &codes[index.at(p.content.get())], target_style_code(p.style, codes_of), target,
                     trajectory, trajectory_motion, p.hip_from.get(), requests[i].factors, requests[i].speed_scale,
-                    {}, {}, {}});
+                    {}, {}, 0});
     job_styles.push_back(&p.style);
     if (refines(*impl_, p.style)) refined.push_back(jobs.size() - 1);
   }
@@ -604,7 +614,7 @@ Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateReque
   std::vector<size_t> refined;
   for (const StyleFactors& f : request.steps) {
     jobs.push_back({content.value().get(), &codes[0], target_style, &target_codes, &target_codes, &lead.motion(),
-                    nullptr, f, request.speed_scale, {}, {}, {}});
+                    nullptr, f, request.speed_scale, {}, {}, 0});
     job_styles.push_back(&target.value());
     if (refines(*impl_, target.value())) refined.push_back(jobs.size() - 1);
   }
