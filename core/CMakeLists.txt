@@ -66,6 +66,7 @@ add_library(motionstyle_core
   train/posture_loss.cpp
   train/slow_part.cpp
   train/stride_speed_loss.cpp
+  train/style_code_fit.cpp
   train/trainer.cpp
   train/training_set.cpp
   train/transfer_trainer.cpp

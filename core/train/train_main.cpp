@@ -1,6 +1,7 @@
 // motionstyle-train: builds the training set's feature cache (and, with the models, trains).
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <functional>
 #include <cstdio>
 #include <iostream>
@@ -16,6 +17,7 @@
 #include "core/nn/allocator.h"
 #include "core/nn/threads.h"
 #include "core/train/manifold_probe.h"
+#include "core/train/style_code_fit.h"
 #include "core/train/model_report.h"
 #include "core/train/model_trainers.h"
 #include "core/train/transfer_trainer.h"
@@ -103,7 +105,13 @@ const char* kUsage =
     "    (the latent fitted to a real window of the content in the target style), as a markdown\n"
     "    table. --batches: stop after N batches of 32 windows that had pairs; --styles: only\n"
     "    these target styles; --variants N: only the first N hip-velocity variants (1: the\n"
-    "    target's own h, 2: and the content's).\n";
+    "    target's own h, 2: and the content's).\n"
+    "  style_code --models DIR --cache FILE --styles A,B --out DIR [--steps N] [--rate F] [--threads N]:\n"
+    "    for styles the models never learnt, the transfer network's style code fitted (the\n"
+    "    networks frozen) so that the network performs the cache's training contents as each\n"
+    "    style's real takes do; writes OUT/NAME.code.json, which the engine reads beside the\n"
+    "    style clip OUT/NAME.bvh. The cache may hold more data than the models were trained on:\n"
+    "    it is normalised by the models' statistics.\n";
 
 int run_cache(const std::vector<std::string>& args) {
   std::string data, out;
@@ -349,6 +357,65 @@ int run_probe(const std::vector<std::string>& args) {
   });
 }
 
+int run_style_code(const std::vector<std::string>& args) {
+  std::string models_dir = "models/default", cache_path, out;
+  std::vector<std::string> styles;
+  StyleCodeFitOptions options;
+  int threads = 1;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const bool has_value = i + 1 < args.size();
+    if (args[i] == "--models" && has_value) models_dir = args[++i];
+    else if (args[i] == "--cache" && has_value) cache_path = args[++i];
+    else if (args[i] == "--out" && has_value) out = args[++i];
+    else if (args[i] == "--steps" && has_value) options.steps = std::stoi(args[++i]);
+    else if (args[i] == "--rate" && has_value) options.rate = std::stod(args[++i]);
+    else if (args[i] == "--threads" && has_value) threads = std::stoi(args[++i]);
+    else if (args[i] == "--styles" && has_value) {
+      std::stringstream list(args[++i]);
+      for (std::string name; std::getline(list, name, ',');) styles.push_back(name);
+    } else {
+      std::cerr << "motionstyle-train style_code: unexpected argument '" << args[i] << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (cache_path.empty() || out.empty() || styles.empty()) {
+    std::cerr << "motionstyle-train style_code: --cache, --styles and --out are required\n" << kUsage;
+    return 2;
+  }
+  nn::configure_allocator();
+  nn::configure_threads(threads);
+  auto models = nn::ModelBundle::Load(models_dir);
+  if (!models.ok()) {
+    std::cerr << "motionstyle-train: " << models.message() << "\n";
+    return 1;
+  }
+  auto cache = load_feature_cache(cache_path);
+  if (!cache.ok()) {
+    std::cerr << "motionstyle-train: " << cache.message() << "\n";
+    return 1;
+  }
+  const std::string data_hash = cache.value().data_hash;
+  // Seen as the frozen networks were taught to see windows: by their own statistics.
+  const PinnedStatistics pinned{models.value()->feature_stats(), models.value()->hip_scale()};
+  const TrainingSet data(std::move(cache).value(), models.value()->window(), &pinned, 0.5);
+  std::printf("| style | posture loss, training pairs: start / fitted | validation takes: start / fitted (pairs) |\n"
+              "|---|---|---|\n");
+  for (const std::string& style : styles) {
+    auto fit = fit_style_code(*models.value(), data, style, options);
+    if (!fit.ok()) {
+      std::cerr << "motionstyle-train style_code: " << fit.message() << "\n";
+      return 1;
+    }
+    const std::string path = out + "/" + style + ".code.json";
+    std::ofstream(path) << style_code_json(fit.value(), options, data_hash);
+    std::printf("| %s | %.4f / %.4f | %.4f / %.4f (%ld) |\n", style.c_str(), fit.value().train_before,
+                fit.value().train_after, fit.value().validation_before, fit.value().validation_after,
+                fit.value().validation_pairs);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace motionstyle
 
@@ -358,6 +425,7 @@ int main(int argc, char** argv) {
   if (command == "cache") return motionstyle::run_cache(args);
   if (command == "report") return motionstyle::run_report(args);
   if (command == "probe") return motionstyle::run_probe(args);
+  if (command == "style_code") return motionstyle::run_style_code(args);
   if (command == "contact_net" || command == "style_classifier" || command == "manifold" ||
       command == "transfer_net") {
     return motionstyle::run_model(command, args);
