@@ -401,7 +401,7 @@ void Service::measure(const HttpRequest& http, HttpResponse& response) {
 void Service::styles(HttpResponse& response) const {
   json list = json::array();
   for (const std::string& name : stylizer_->style_names()) {
-    list.push_back({{"name", name}, {"seconds", stylizer_->style_seconds(name)}});
+    list.push_back({{"name", name}, {"seconds", stylizer_->style_seconds(name)}, {"learnt", stylizer_->style_learnt(name)}});
   }
   send_json(response, 200, {{"styles", list}});
 }

@@ -11,8 +11,8 @@ constexpr int kDefaultRefineSteps = 120;
 
 struct RefinementOptions {
   int steps = 0;         // Adam steps on the latent; 0 leaves the transfer network's answer.
-  // Whether named styles (clips the networks learnt from) are refined too, not only styles
-  // given as clips.
+  // Whether the styles the networks learnt are refined too when named, not only styles given as
+  // clips and the bundle's styles by example (named clips of styles the networks never learnt).
   bool named_styles = false;
   double rate = 1.0;     // Adam's rate, in latent units.
   // A joint whose range (mean spread over axes, cm) is r times the other clip's is pulled by

@@ -15,6 +15,7 @@
 #include "core/stylize/limits.h"
 #include "core/stylize/path_correction.h"
 #include "core/stylize/posture_refinement.h"
+#include "core/stylize/style_code_file.h"
 #include "core/stylize/stylizer_impl.h"
 
 namespace motionstyle {
@@ -232,7 +233,18 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
     try {
       auto motion = impl->prepare({*clips[i], {}});
       if (!motion.ok()) errors[i] = Status::Error(files[i].string() + ": " + motion.message());
-      else styles[i] = NamedStyle{motion.value(), impl->encode({motion.value().get()})[0]};
+      else styles[i] = NamedStyle{motion.value(), impl->encode({motion.value().get()})[0],
+                                  std::count(labels.begin(), labels.end(), files[i].stem().string()) > 0};
+      if (styles[i]) {
+        // A style by example may come with a fitted code (style_code_file.h): every window's.
+        torch::Tensor& style_codes = styles[i]->codes.style;
+        auto code = read_style_code(files[i].string(), style_codes.size(1));
+        if (!code.ok()) errors[i] = code.status();
+        else if (code.value()) {
+          style_codes = torch::tensor(*code.value()).unsqueeze(0).expand_as(style_codes).contiguous();
+          styles[i]->fitted_code = true;
+        }
+      }
     } catch (const std::exception& e) {  // Not to escape the other thread; libtorch's first line.
       const std::string what = e.what();
       errors[i] = Status::Error(files[i].string() + ": " + what.substr(0, what.find('\n')));
@@ -254,6 +266,10 @@ std::vector<std::string> Stylizer::style_names() const {
 double Stylizer::style_seconds(const std::string& name) const {
   auto it = impl_->styles.find(name);
   return it == impl_->styles.end() ? 0.0 : it->second.motion->frames() * kModelFrameTime;
+}
+bool Stylizer::style_learnt(const std::string& name) const {
+  auto it = impl_->styles.find(name);
+  return it != impl_->styles.end() && it->second.learnt;
 }
 
 std::vector<ModelDescription> Stylizer::models() const {
@@ -331,12 +347,15 @@ torch::Tensor requested_hip(const Stylizer::Impl& impl, const TransferJob& job) 
   return torch::lerp(own, other, job.factors.trajectory).contiguous();
 }
 
-// Whether a transfer toward `styles` is refined: by the engine's options, where the style is
-// given by a clip (a named style is one the networks learnt) or names too where asked.
+// Whether a transfer toward `styles` is refined: by the engine's options, where a style is
+// given by a clip or named by one (a style the networks never learnt), or learnt names too
+// where asked.
 bool refines(const Stylizer::Impl& impl, const std::vector<ResolvedStyle>& styles) {
   const RefinementOptions& o = impl.options.refinement;
   if (o.steps <= 0) return false;
-  return o.named_styles || std::any_of(styles.begin(), styles.end(), [](const ResolvedStyle& s) { return !s.named; });
+  return o.named_styles || std::any_of(styles.begin(), styles.end(), [](const ResolvedStyle& s) {
+           return !s.named || !s.named->learnt;
+         });
 }
 
 using CodesOf = std::function<const WindowCodes&(const ResolvedStyle&)>;

@@ -198,9 +198,11 @@ class Stylizer {
   Result<ContactLabels> contacts(const MotionInput& motion, const PreparedMotion& prepared) const;
   ContactLabels hip_contacts(const PreparedMotion& motion) const;
 
-  // The bundled style clips' names (for {"name": ...}), and each one's length in seconds.
+  // The bundled style clips' names (for {"name": ...}), each one's length in seconds, and
+  // whether the networks learnt it (else it is a style by example: its clip is fitted toward).
   std::vector<std::string> style_names() const;
   double style_seconds(const std::string& name) const;
+  bool style_learnt(const std::string& name) const;
   std::vector<ModelDescription> models() const;
   // The style classifier's labels.
   const std::vector<std::string>& style_labels() const;

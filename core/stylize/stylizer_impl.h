@@ -26,6 +26,11 @@ struct WindowCodes {
 struct NamedStyle {
   std::shared_ptr<const PreparedMotion> motion;
   WindowCodes codes;
+  // Whether the networks learnt this style (one of the bundle's labels), or it is named by its
+  // clip alone: an example, fitted toward as a style clip is (posture_refinement.h).
+  bool learnt = true;
+  // Whether its style code was fitted (style_code_file.h) rather than read off the clip.
+  bool fitted_code = false;
 };
 
 struct Stylizer::Impl {
@@ -39,7 +44,7 @@ struct Stylizer::Impl {
   // Per joint and axis, the mean and spread of `motion`'s local positions averaged over its
   // windows (PostureMeasure): [2, J, 3], cm.
   torch::Tensor posture_of(const PreparedMotion& motion) const;
-  // How much each of those statistics varies over the windows of the bundled style clips,
+  // How much each of those statistics varies over the windows of the learnt styles' clips,
   // floored at 0.5 cm: the refinement weighs each difference in these units, as a judge that
   // standardises its inputs reads them (a lean of 2 cm counts as much as a hand's 10).
   torch::Tensor style_posture_units() const;

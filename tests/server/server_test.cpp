@@ -49,8 +49,20 @@ TEST(Server, HealthReadinessStylesAndModels) {
   EXPECT_EQ(ready->status, 200);
   auto styles = client->Get("/styles");
   ASSERT_TRUE(styles);
+  // The seven learnt styles of dataset 2 and dataset 1's thirteen by example.
   const json s = json::parse(styles->body);
-  EXPECT_EQ(s["styles"].size(), 7u);
+  EXPECT_EQ(s["styles"].size(), 20u);
+  int learnt = 0;
+  for (const json& style : s["styles"]) {
+    learnt += style["learnt"].get<bool>();
+    if (style["name"] == "elderly") {
+      EXPECT_TRUE(style["learnt"].get<bool>());
+    }
+    if (style["name"] == "angry") {
+      EXPECT_FALSE(style["learnt"].get<bool>());
+    }
+  }
+  EXPECT_EQ(learnt, 7);
   auto models = client->Get("/models");
   ASSERT_TRUE(models);
   EXPECT_EQ(json::parse(models->body)["models"].size(), 4u);
@@ -184,7 +196,7 @@ TEST(Server, AStyleMixIsTakenAsJsonAndInTheQueryAndRefusedWhenMalformed) {
                                                               {{"name", "grumpy"}, {"weight", 1}}}}}}}, 422);
   EXPECT_EQ(unknown["error"]["code"], "unknown_style");
   EXPECT_EQ(unknown["error"]["field"], "style.mix[1].name");
-  EXPECT_NE(unknown["error"]["message"].get<std::string>().find("active, elderly, exhausted"), std::string::npos);
+  EXPECT_NE(unknown["error"]["message"].get<std::string>().find("active, active-d1, angry"), std::string::npos);
 }
 
 TEST(Server, EveryOtherEndpointAnswers) {

@@ -121,5 +121,35 @@ TEST(PostureRefinement, AtStyleZeroTheAnswerIsTheNetworksAlone) {
   EXPECT_LT(mean_pose_distance(plain.value().clip, refined.value().clip), 1e-3);
 }
 
+TransferRequest by_name(const char* content, const char* style) {
+  return {sample_input(content), {std::nullopt, style}, std::nullopt, std::nullopt, {}, 1.0};
+}
+
+TEST(PostureRefinement, ANamedStyleByExampleComesNearerItsClipThanTheNetworksReadingOfIt) {
+  // The bundle's "angry" is dataset 1's angry walk, the sample: a style the networks never
+  // learnt, with a style code fitted to dataset 1's angry takes (models/default/styles/).
+  ASSERT_FALSE(refining_stylizer().style_learnt("angry"));
+  auto clip_read = bundled_stylizer().transfer(by_clip(kWalk, kAngryWalk));  // The code read off the clip.
+  auto code_fitted = bundled_stylizer().transfer(by_name(kWalk, "angry"));   // The fitted code, no fit.
+  auto named = refining_stylizer().transfer(by_name(kWalk, "angry"));        // As the server answers.
+  ASSERT_TRUE(clip_read.ok() && code_fitted.ok() && named.ok());
+  const Clip style = load_sample(kAngryWalk);
+  const double read = posture_distance(clip_read.value().clip, style);
+  const double fitted = posture_distance(code_fitted.value().clip, style);
+  const double answered = posture_distance(named.value().clip, style);
+  std::printf("posture distance to the angry clip: %.2f cm read off the clip, %.2f with the fitted code, %.2f fitted "
+              "toward the clip too\n", read, fitted, answered);
+  EXPECT_LT(fitted, read);
+  EXPECT_LT(answered, fitted - 0.1);
+}
+
+TEST(PostureRefinement, ALearntNamedStyleIsTheNetworksAlone) {
+  ASSERT_TRUE(refining_stylizer().style_learnt("elderly"));
+  auto refined = refining_stylizer().transfer(by_name(kWalk, "elderly"));
+  auto plain = bundled_stylizer().transfer(by_name(kWalk, "elderly"));
+  ASSERT_TRUE(refined.ok() && plain.ok());
+  EXPECT_LT(mean_pose_distance(plain.value().clip, refined.value().clip), 1e-3);
+}
+
 }  // namespace
 }  // namespace motionstyle::testing

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/evaluation/proportions.h"
 #include "core/metrics/foot_skating.h"
 #include "core/motion/resample.h"
@@ -40,8 +42,15 @@ TEST(Transfer, StyleByClipWorksAndUnknownNamesFail) {
   auto bad = bundled_stylizer().transfer(request);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.message().find("grumpy"), std::string::npos);
-  const auto names = bundled_stylizer().style_names();
-  EXPECT_EQ(names, bundled_stylizer().style_labels());  // One bundled clip per style label.
+  // One bundled clip per style label, and the other names are styles by example.
+  const auto& labels = bundled_stylizer().style_labels();
+  int learnt = 0;
+  for (const std::string& name : bundled_stylizer().style_names()) {
+    const bool label = std::find(labels.begin(), labels.end(), name) != labels.end();
+    EXPECT_EQ(bundled_stylizer().style_learnt(name), label) << name;
+    learnt += label;
+  }
+  EXPECT_EQ(learnt, static_cast<int>(labels.size()));
 }
 
 TEST(Transfer, FactorZeroGivesBackTheContentsContactsAndPath) {
