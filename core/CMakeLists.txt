@@ -109,6 +109,7 @@ add_library(motionstyle_evaluation
   evaluation/example_eval.cpp
   evaluation/evaluation.cpp
   evaluation/filmstrip.cpp
+  evaluation/named_style_eval.cpp
   evaluation/posture_classifier.cpp
   evaluation/other_rigs.cpp
   evaluation/proportions.cpp

@@ -18,7 +18,7 @@ const char* kUsage =
     "                        [--no-path-correction] [--no-reversal] [--precision P]\n"
     "                        [--no-contact-editing] [--pictures DIR]\n"
     "                        [--contents-of PREFIX] [--style-clips-of PREFIX]\n"
-    "                        [--other-rigs FILE,FILE] [--examples-only] [--refine-steps N]\n"
+    "                        [--other-rigs FILE,FILE] [--examples-only] [--named-only] [--refine-steps N]\n"
     "                        [--refine-rate F] [--refine-content-scale F] [--refine-offset-units F]\n"
     "                        [--refine-leg-hold F] [--refine-motion-gate LOW HIGH] [--refine-named]\n"
     "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
@@ -39,7 +39,8 @@ const char* kUsage =
     "  --other-rigs: clip files (BVH or glTF) of other rigs; the style experiment is repeated\n"
     "  with every content and style clip retargeted onto each rig (rows \"Rig NAME\").\n"
     "  --examples-only: only the table of style clips as examples (how far each output moves\n"
-    "  toward its style clip). --refine-*: the engine's fit of each output's posture toward its\n"
+    "  toward its style clip). --named-only: only the table of named styles (each content asked for\n"
+    "  the bundle's style names in turn, --pairings times). --refine-*: the engine's fit of each output's posture toward its\n"
     "  style clip (core/stylize/refinement_options.h; off unless --refine-steps N > 0).\n";
 
 }  // namespace
@@ -86,6 +87,7 @@ int main(int argc, char** argv) {
     else if (a == "--refine-content-scale" && has_value) engine.refinement.content_ratio_scale = std::stod(argv[++i]);
     else if (a == "--no-contact-editing") options.contact_editing = false;
     else if (a == "--examples-only") options.examples_only = true;
+    else if (a == "--named-only") options.named_only = true;
     else if (a == "--pictures" && has_value) options.pictures_dir = argv[++i];
     else if (a == "--precision" && has_value) {
       auto p = nn::parse_precision(argv[++i]);

@@ -81,8 +81,8 @@ RootTrajectory midpoint(const RootTrajectory& a, const RootTrajectory& b) {
 class Table {
  public:
   Table(const Stylizer& stylizer, const std::map<std::string, GaussianFit>* training_velocities,
-        const PostureClassifier* posture)
-      : stylizer_(stylizer), training_(training_velocities), posture_(posture) {}
+        const PostureClassifier* posture, const std::vector<std::string>* posture_labels)
+      : stylizer_(stylizer), training_(training_velocities), posture_(posture), posture_labels_(posture_labels) {}
 
   int kind_row(const std::string& kind, const std::string& method,
                EvaluationRow::Section section = EvaluationRow::Section::kByKind) {
@@ -158,7 +158,7 @@ class Table {
     // performance rather than the rig.
     const PoseFeatures& judged = prepared.ok() ? prepared.value()->analysis.features : m.features;
     const int posture_verdict = posture_->classify(judged);
-    const auto& labels = stylizer_.style_labels();
+    const auto& labels = *posture_labels_;
     const bool posture_recognised = posture_verdict >= 0 && labels[posture_verdict] == expect.style;
     r.style_accuracy += recognised;
     r.posture_accuracy += posture_recognised;
@@ -216,6 +216,7 @@ class Table {
   const Stylizer& stylizer_;
   const std::map<std::string, GaussianFit>* training_;
   const PostureClassifier* posture_;
+  const std::vector<std::string>* posture_labels_;
   std::vector<EvaluationRow> rows_;
   std::vector<ContactChangeCounts> counts_;
   std::vector<std::map<std::string, GaussianFit>> velocities_;
@@ -256,7 +257,12 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   std::vector<EvalClip> validation;
   std::vector<std::vector<float>> posture_samples;
   std::vector<int> posture_labels;
-  const std::vector<std::string>& labels = stylizer.style_labels();
+  // The posture judge tells apart the classifier's styles and every other style of the data
+  // (the bundle's styles by example among them), which the bundled classifier cannot name.
+  std::vector<std::string> labels = stylizer.style_labels();
+  for (const std::string& style : index.styles) {
+    if (std::find(labels.begin(), labels.end(), style) == labels.end()) labels.push_back(style);
+  }
   for (const ClipEntry& entry : index.clips) {
     auto clip = read_bvh_file(entry.path);
     if (!clip.ok()) return Status::Error(entry.path + ": " + clip.message());
@@ -307,7 +313,23 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   first_pairing = std::min(first_pairing, pairs.size());
 
   EvaluationReport report;
-  {
+  report.learnt_styles.insert(stylizer.style_labels().begin(), stylizer.style_labels().end());
+  if (!options.examples_only) {
+    std::vector<NamedStyleContent> contents;
+    for (const EvalClip& c : validation) {
+      if (named_with(c, options.content_prefix)) contents.push_back({&c.clip, c.style});
+    }
+    auto named = evaluate_named_styles(stylizer, posture, labels, contents, options.seed, options.pairings,
+                                       options.requests_per_batch);
+    if (!named.ok()) return named.status();
+    report.named = std::move(named).value();
+    if (options.named_only) {
+      report.pairs = static_cast<int>(report.named->outputs);
+      report.seconds_taken = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      return report;
+    }
+  }
+  if (!options.named_only) {
     std::vector<ExampleClip> contents, styles;
     for (const EvalClip& c : validation) {
       if (named_with(c, options.content_prefix)) contents.push_back({&c.clip, c.style, c.content});
@@ -330,7 +352,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     return report;
   }
 
-  Table table(stylizer, &training, &posture);
+  Table table(stylizer, &training, &posture, &labels);
   // Rows in the order of the table.
   const int style1 = table.row("Style 1.0", kOurs);
   const int style1_content = table.row("Style 1.0", kContent);
@@ -565,7 +587,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
 
 std::string EvaluationReport::markdown() const {
   std::ostringstream out;
-  if (rows.empty()) return example_markdown(examples);
+  if (rows.empty()) return (named ? named_style_markdown(*named) : "") + example_markdown(examples);
   out.setf(std::ios::fixed);
   out << "| Experiment | Method | XZ (cm) | Angle (rad) | FMD | SA | SA (posture) | Ct P | Ct R | Fv |\n"
       << "|---|---|---|---|---|---|---|---|---|---|\n";
@@ -602,7 +624,10 @@ std::string EvaluationReport::markdown() const {
     out << "\n|---|";
     for (size_t i = 0; i < r.by_style.size(); ++i) out << "---|";
     out << "\n| SA |";
-    for (const auto& [style, counts] : r.by_style) out << " " << counts[1] << " / " << counts[2] << " |";
+    for (const auto& [style, counts] : r.by_style) {
+      if (learnt_styles.count(style)) out << " " << counts[1] << " / " << counts[2] << " |";
+      else out << " - / " << counts[2] << " |";
+    }
     out << "\n| posture classifier's other verdict |";
     for (const auto& [style, counts] : r.by_style) out << " " << most_common_other(r.posture_verdicts, style) << " |";
     out << "\n| spread: output / real |";
@@ -674,6 +699,7 @@ std::string EvaluationReport::markdown() const {
     out << r.foot_skating << " | " << r.planted_drift_cm << " | " << r.spread_cm << " |\n";
   }
   if (!editing.empty()) out << contact_editing_markdown(editing);
+  if (named) out << named_style_markdown(*named);
   out << example_markdown(examples);
   if (!pictures.empty()) {
     out << "\nSome transfers drawn: the content, the output at default factors (style 1.0) and a real"

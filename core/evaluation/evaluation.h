@@ -6,11 +6,14 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "core/evaluation/contact_editing_eval.h"
 #include "core/evaluation/example_eval.h"
+#include "core/evaluation/named_style_eval.h"
 #include "core/stylize/stylizer.h"
 #include "core/train/dataset.h"
 
@@ -44,6 +47,8 @@ struct EvaluationOptions {
   // Only the style clips as examples (example_eval.h): one transfer per pair, for judging how
   // far style clips act without the whole table.
   bool examples_only = false;
+  // Only the named styles (named_style_eval.h): each content asked for the bundle's names.
+  bool named_only = false;
 };
 
 // One row of the table; sums until finish().
@@ -84,9 +89,11 @@ struct EvaluationReport {
   // How often each judge names the style of the real validation clips (cut as the contents).
   double real_accuracy = 0, real_posture_accuracy = 0;
   std::map<std::string, double> real_spread_by_style;  // posture_spread_cm of the real clips.
+  std::set<std::string> learnt_styles;  // The bundled classifier's labels: the styles it can name.
   int real_clips = 0;
   std::vector<ContactEditingRow> editing;  // Footstep insertion and switching legs.
   std::vector<ExampleRow> examples;        // Style clips as examples.
+  std::optional<NamedStyleReport> named;   // The bundle's style names asked of the contents.
   std::vector<std::string> pictures;       // Files written to EvaluationOptions::pictures_dir.
   int pairs = 0;
   double seconds_taken = 0;

@@ -1,0 +1,46 @@
+// Named styles (motionstyle-eval): every bundled style name, learnt or by example, asked of
+// held-out contents and judged by the posture judge; the table a user of GET /styles reads.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/evaluation/posture_classifier.h"
+#include "core/metrics/contact_metrics.h"
+#include "core/stylize/stylizer.h"
+
+namespace motionstyle {
+
+struct NamedStyleContent {
+  const Clip* clip;
+  std::string style;  // Its own style: never asked of it.
+};
+
+struct NamedStyleFigures {
+  bool learnt = false;  // Stylizer::style_learnt.
+  long outputs = 0;
+  double posture_accuracy = 0;     // The posture judge names the style asked for.
+  double classifier_accuracy = 0;  // The bundled classifier does (styles it learnt only).
+  std::map<std::string, int> other_verdicts;  // The posture judge's other verdicts, counted.
+};
+
+struct NamedStyleReport {
+  long outputs = 0;
+  std::map<std::string, NamedStyleFigures> by_style;  // Averaged by finish.
+  NamedStyleFigures overall;
+  ContactChangeCounts contacts;  // The content's contacts in the output.
+  double skating = 0, content_skating = 0;  // Fv of outputs and contents.
+};
+
+// Each content asked for `pairings` of the bundle's names (other than its own style), taken in
+// turn from a shuffle by `seed` so that every name is asked about equally often; batched
+// `batch` requests at a time. `labels`: the posture judge's classes.
+Result<NamedStyleReport> evaluate_named_styles(const Stylizer& stylizer, const PostureClassifier& judge,
+                                               const std::vector<std::string>& labels,
+                                               const std::vector<NamedStyleContent>& contents, unsigned seed,
+                                               int pairings, int batch = 16);
+
+std::string named_style_markdown(const NamedStyleReport& report);
+
+}  // namespace motionstyle
