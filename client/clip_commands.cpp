@@ -1,5 +1,6 @@
 #include "client/clip_commands.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -195,7 +196,7 @@ const char* kTransferUsage =
     "         [--style-weight F] [--contact-weight F] [--trajectory-weight F] [--trajectory C.bvh]\n"
     "         [--speed-scale F] [--hip-from D.bvh]\n"
     "  Weights interpolate each factor from the content's (0) to the target's (1); defaults 1, 0, 0.\n"
-    "  Named styles: active, elderly, exhausted, feminine, masculine, normal, youthful (GET /styles).\n";
+    "  Named styles: 'motionstyle styles' (GET /styles) lists them.\n";
 
 }  // namespace
 
@@ -504,6 +505,46 @@ int run_metrics(const std::vector<std::string>& args) {
     report = result.value();
   }
   std::cout << report.dump(2) << "\n";
+  return 0;
+}
+
+
+namespace {
+const char* kStylesUsage =
+    "usage: motionstyle styles [--json]\n"
+    "  Lists the named styles (GET /styles): each name, its clip's length, and whether the networks\n"
+    "  learnt it or it is a style by example (its bundled clip fitted toward: slower). --json: the\n"
+    "  server's answer as it is.\n";
+}  // namespace
+
+int run_styles(const std::vector<std::string>& args) {
+  Arguments a(args, with_common({}), {"--local", "--json"});
+  if (a.has("--help")) return std::cout << kStylesUsage << kWhereUsage, 0;
+  if (!a.error().empty()) return usage_error("styles", a.error(), kStylesUsage);
+  if (!a.positional().empty()) return usage_error("styles", "no positional arguments", kStylesUsage);
+  auto runner = open_runner("styles", a);
+  if (!runner) return 1;
+  json list = json::array();
+  if (runner->local()) {
+    for (const std::string& name : runner->stylizer->style_names()) {
+      list.push_back({{"name", name}, {"seconds", runner->stylizer->style_seconds(name)},
+                      {"learnt", runner->stylizer->style_learnt(name)}});
+    }
+  } else {
+    const ServerReply reply = runner->pool->get("/styles");
+    if (reply.status != 200) return fail("styles", reply_error(reply));
+    const json answer = json::parse(reply.body, nullptr, false);
+    if (answer.is_discarded() || !answer.contains("styles")) return fail("styles", reply.server + " answered no styles");
+    list = answer["styles"];
+  }
+  if (a.has("--json")) {
+    std::cout << json{{"styles", list}}.dump(2) << "\n";
+    return 0;
+  }
+  for (const json& style : list) {
+    std::printf("%-14s %5.1f s  %s\n", style.value("name", "").c_str(), style.value("seconds", 0.0),
+                style.value("learnt", true) ? "learnt" : "by example");
+  }
   return 0;
 }
 

@@ -1,4 +1,4 @@
-// `motionstyle transfer | interpolate | edit-contacts | project | metrics`: one call each,
+// `motionstyle transfer | interpolate | edit-contacts | project | metrics | styles`: one call each,
 // reading and writing BVH files, either on a motionstyle-server (`--server URL[,URL...]`, or
 // MOTIONSTYLE_SERVER) or in-process on a model directory (`--local`).
 #pragma once
@@ -15,5 +15,6 @@ int run_interpolate(const std::vector<std::string>& args);
 int run_edit_contacts(const std::vector<std::string>& args);
 int run_project(const std::vector<std::string>& args);
 int run_metrics(const std::vector<std::string>& args);
+int run_styles(const std::vector<std::string>& args);
 
 }  // namespace motionstyle

@@ -18,6 +18,7 @@ const char* kUsage =
     "  edit-contacts --motion A.bvh --swap-legs -o OUT.bvh          change the foot contacts\n"
     "  project --motion A.bvh -o OUT.bvh                            clean up through the manifold\n"
     "  metrics --motion A.bvh [--reference B.bvh]                   a clip's quality, as JSON\n"
+    "  styles                                                       the named styles (GET /styles)\n"
     "  batch MANIFEST --out-dir DIR [--server URL,URL] [--concurrency N] [--range A-B]   render-farm jobs\n"
     "  load --server URL (--concurrency 1,4,16 | --rate R --duration S) [--csv FILE]       load tests\n"
     "other commands:\n"
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   if (command == "edit-contacts") return motionstyle::run_edit_contacts(args);
   if (command == "project") return motionstyle::run_project(args);
   if (command == "metrics") return motionstyle::run_metrics(args);
+  if (command == "styles") return motionstyle::run_styles(args);
   if (command == "batch") return motionstyle::run_batch(args);
   if (command == "load") return motionstyle::run_load(args);
   if (command == "-h" || command == "--help" || command == "help") {

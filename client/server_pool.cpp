@@ -80,6 +80,13 @@ ServerPool::ServerPool(std::vector<std::string> servers, std::string api_key, do
     : servers_(std::move(servers)), api_key_(std::move(api_key)), timeout_seconds_(timeout_seconds), retry_(retry) {}
 
 ServerReply ServerPool::post(const std::string& path, const std::string& body, const std::string& request_id) {
+  return send(false, path, body, request_id);
+}
+
+ServerReply ServerPool::get(const std::string& path) { return send(true, path, "", ""); }
+
+ServerReply ServerPool::send(bool is_get, const std::string& path, const std::string& body,
+                             const std::string& request_id) {
   thread_local std::mt19937_64 rng{std::random_device{}()};
   httplib::Headers headers;
   if (!api_key_.empty()) headers.emplace("X-API-Key", api_key_);
@@ -95,7 +102,7 @@ ServerReply ServerPool::post(const std::string& path, const std::string& body, c
     client.set_read_timeout(seconds, static_cast<time_t>((timeout_seconds_ - seconds) * 1e6));
     client.set_write_timeout(seconds, 0);
     client.set_tcp_nodelay(true);
-    auto result = client.Post(path, headers, body, "application/json");
+    auto result = is_get ? client.Get(path, headers) : client.Post(path, headers, body, "application/json");
     if (result) {
       reply.status = result->status;
       reply.body = std::move(result->body);

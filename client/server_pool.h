@@ -54,9 +54,14 @@ class ServerPool {
   // POSTs a JSON body. Connection errors move on to the next server; the last reply is returned
   // after the retries are spent (or at once for a reply no retry can change, like 422).
   ServerReply post(const std::string& path, const std::string& body, const std::string& request_id = "");
+  // GETs `path`, moving on and retrying as post does.
+  ServerReply get(const std::string& path);
   const std::vector<std::string>& servers() const { return servers_; }
 
  private:
+  // post's and get's tries: `body` empty for a GET.
+  ServerReply send(bool is_get, const std::string& path, const std::string& body, const std::string& request_id);
+
   std::vector<std::string> servers_;
   std::string api_key_;
   double timeout_seconds_;

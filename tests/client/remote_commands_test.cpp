@@ -50,6 +50,21 @@ TEST(RemoteCommands, ServerErrorsAreShownWithANonZeroExit) {
   EXPECT_NE(read_text(dir + "/e").find("422 unusable_motion: motion.bvh: line 5"), std::string::npos) << read_text(dir + "/e");
 }
 
+TEST(RemoteCommands, StylesListsThePaletteOnTheServerAndInProcessAlike) {
+  const std::string dir = scratch_dir();
+  ASSERT_EQ(run_client({"styles", "--server", server_url()}, dir + "/remote", dir + "/e"), 0) << read_text(dir + "/e");
+  ASSERT_EQ(run_client({"styles", "--local", "--models", source_path("models/default")}, dir + "/local", dir + "/e"), 0) << read_text(dir + "/e");
+  const std::string listed = read_text(dir + "/remote");
+  EXPECT_EQ(listed, read_text(dir + "/local"));
+  EXPECT_EQ(std::count(listed.begin(), listed.end(), '\n'), 20);
+  EXPECT_NE(listed.find("elderly"), std::string::npos);
+  EXPECT_NE(listed.find("learnt"), std::string::npos);
+  EXPECT_NE(listed.find("angry"), std::string::npos);
+  EXPECT_NE(listed.find("by example"), std::string::npos);
+  ASSERT_EQ(run_client({"styles", "--json", "--server", server_url()}, dir + "/json", dir + "/e"), 0);
+  EXPECT_EQ(nlohmann::json::parse(read_text(dir + "/json"))["styles"].size(), 20u);
+}
+
 TEST(RemoteCommands, WithoutAServerOrLocalItSaysWhatToGive) {
   const std::string dir = scratch_dir();
   unsetenv("MOTIONSTYLE_SERVER");

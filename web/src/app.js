@@ -253,13 +253,15 @@ async function start() {
   document.body.dataset.loaded = "yes";
 }
 
-// The named styles (GET /styles needs the API key where the server has keys).
+// The named styles (GET /styles needs the API key where the server has keys). A style by
+// example (not learnt by the networks) is marked: its answers take longer, being fitted.
 async function loadStyles() {
   const styles = await api("/styles");
-  $("style-name").replaceChildren(...styles.styles.map((s) => new Option(s.name, s.name)));
+  const options = () => styles.styles.map((s) => new Option(s.learnt === false ? `${s.name} (by example)` : s.name, s.name));
+  $("style-name").replaceChildren(...options());
   $("style-name").value = "elderly";
   const mixWith = $("mix-name").value;
-  $("mix-name").replaceChildren(new Option("(no mix)", ""), ...styles.styles.map((s) => new Option(s.name, s.name)));
+  $("mix-name").replaceChildren(new Option("(no mix)", ""), ...options());
   $("mix-name").value = mixWith;
   showError(null);
 }
