@@ -293,12 +293,19 @@ int run_model(const std::string& model, const std::vector<std::string>& args) {
   return 0;
 }
 
-// Loads the models and the cache they were trained on (one thread), and runs `use` on them; the
-// exit status: 1, with the reason printed, when either does not load or they do not match.
+// How with_models_and_data reads a cache against the models.
+enum class CacheOf {
+  kTheirTrainingData,  // It must be the data they were trained on (its hash theirs).
+  kAnyData,            // It may hold more: normalised by the models' statistics, as a fine-tune sees it.
+};
+
+// Loads the models and a cache (intra-op `threads`), and runs `use` on them; the exit status: 1,
+// with the reason printed, when either does not load or (kTheirTrainingData) they do not match.
 int with_models_and_data(const std::string& models_dir, const std::string& cache_path,
-                         const std::function<void(const nn::ModelBundle&, const TrainingSet&)>& use) {
+                         const std::function<void(const nn::ModelBundle&, const TrainingSet&)>& use,
+                         CacheOf cache_of = CacheOf::kTheirTrainingData, int threads = 1) {
   nn::configure_allocator();
-  nn::configure_threads(1);
+  nn::configure_threads(threads);
   auto models = nn::ModelBundle::Load(models_dir);
   if (!models.ok()) {
     std::cerr << "motionstyle-train: " << models.message() << "\n";
@@ -308,6 +315,12 @@ int with_models_and_data(const std::string& models_dir, const std::string& cache
   if (!cache.ok()) {
     std::cerr << "motionstyle-train: " << cache.message() << "\n";
     return 1;
+  }
+  if (cache_of == CacheOf::kAnyData) {
+    const PinnedStatistics pinned{models.value()->feature_stats(), models.value()->hip_scale()};
+    const TrainingSet data(std::move(cache).value(), models.value()->window(), &pinned, 0.5);
+    use(*models.value(), data);
+    return 0;
   }
   if (cache.value().data_hash != models.value()->data_hash()) {
     std::cerr << "motionstyle-train: the models were trained on other data than " << cache_path << "\n";
@@ -382,38 +395,26 @@ int run_style_code(const std::vector<std::string>& args) {
     std::cerr << "motionstyle-train style_code: --cache, --styles and --out are required\n" << kUsage;
     return 2;
   }
-  nn::configure_allocator();
-  nn::configure_threads(threads);
-  auto models = nn::ModelBundle::Load(models_dir);
-  if (!models.ok()) {
-    std::cerr << "motionstyle-train: " << models.message() << "\n";
-    return 1;
-  }
-  auto cache = load_feature_cache(cache_path);
-  if (!cache.ok()) {
-    std::cerr << "motionstyle-train: " << cache.message() << "\n";
-    return 1;
-  }
-  const std::string data_hash = cache.value().data_hash;
-  // Seen as the frozen networks were taught to see windows: by their own statistics.
-  const PinnedStatistics pinned{models.value()->feature_stats(), models.value()->hip_scale()};
-  const TrainingSet data(std::move(cache).value(), models.value()->window(), &pinned, 0.5);
-  std::printf("| style | posture loss, training pairs: start / fitted | validation takes: start / fitted (pairs) |\n"
-              "|---|---|---|\n");
-  for (const std::string& style : styles) {
-    auto fit = fit_style_code(*models.value(), data, style, options);
-    if (!fit.ok()) {
-      std::cerr << "motionstyle-train style_code: " << fit.message() << "\n";
-      return 1;
+  int status = 0;
+  const int loaded = with_models_and_data(models_dir, cache_path, [&](const nn::ModelBundle& models, const TrainingSet& data) {
+    std::printf("| style | posture loss, training pairs: start / fitted | validation takes: start / fitted (pairs) |\n"
+                "|---|---|---|\n");
+    for (const std::string& style : styles) {
+      auto fit = fit_style_code(models, data, style, options);
+      if (!fit.ok()) {
+        std::cerr << "motionstyle-train style_code: " << fit.message() << "\n";
+        status = 1;
+        return;
+      }
+      const std::string path = out + "/" + style + ".code.json";
+      std::ofstream(path) << style_code_json(fit.value(), options, data.cache().data_hash);
+      std::printf("| %s | %.4f / %.4f | %.4f / %.4f (%ld) |\n", style.c_str(), fit.value().train_before,
+                  fit.value().train_after, fit.value().validation_before, fit.value().validation_after,
+                  fit.value().validation_pairs);
+      std::fflush(stdout);
     }
-    const std::string path = out + "/" + style + ".code.json";
-    std::ofstream(path) << style_code_json(fit.value(), options, data_hash);
-    std::printf("| %s | %.4f / %.4f | %.4f / %.4f (%ld) |\n", style.c_str(), fit.value().train_before,
-                fit.value().train_after, fit.value().validation_before, fit.value().validation_after,
-                fit.value().validation_pairs);
-    std::fflush(stdout);
-  }
-  return 0;
+  }, CacheOf::kAnyData, threads);
+  return loaded != 0 ? loaded : status;
 }
 
 }  // namespace
