@@ -17,4 +17,4 @@ cmake --build build-asan -j"${MOTIONSTYLE_JOBS:-2}" --target motionstyle-server 
 export ASAN_OPTIONS="detect_odr_violation=0:detect_container_overflow=0:abort_on_error=1:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd build-asan
-ctest --output-on-failure -j2 -R "Server|Hardening|Cors|Batcher|HttpRequestParser|QueryString|RequestParsing|FuzzCorpus|Transfer|EditContacts|Project|ClassifyStyle|Batch|Load|Remote|Local|Bvh|Contract|Contacts|RoundTrip|Gltf|UpAxis|RigPresets|ChannelLayout|PathCorrection|FootLock|PostureClassifier|TrajectoryError|FootSkating|Proportions" "$@"
+ctest --output-on-failure -j2 -R "Server|Hardening|Cors|Batcher|HttpRequestParser|QueryString|RequestParsing|FuzzCorpus|Transfer|EditContacts|Project|ClassifyStyle|Batch|Load|Remote|Local|Bvh|Contract|Contacts|RoundTrip|Gltf|UpAxis|RigPresets|ChannelLayout|PathCorrection|FootLock|PostureClassifier|TrajectoryError|FootSkating|Proportions|PostureRefinement|StyleMix|StyleCodeFile" "$@"

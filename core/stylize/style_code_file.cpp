@@ -20,12 +20,14 @@ Result<std::optional<std::vector<float>>> read_style_code(const std::string& cli
   if (j.is_discarded() || !j.is_object()) return Status::Error(where + "not a JSON object");
   if (!j.contains("code") || !j["code"].is_array()) return Status::Error(where + "no \"code\" array");
   if (static_cast<int64_t>(j["code"].size()) != dimension) {
-    return Status::Error(where + "a code of " + std::to_string(j["code"].size()) + " numbers, the transfer network's has " +
-                         std::to_string(dimension));
+    return Status::Error(where + "a code of " + std::to_string(j["code"].size()) +
+                         " numbers, the transfer network's has " + std::to_string(dimension));
   }
   std::vector<float> code;
   for (const nlohmann::json& value : j["code"]) {
-    if (!value.is_number() || !std::isfinite(value.get<double>())) return Status::Error(where + "a code entry that is not a finite number");
+    if (!value.is_number() || !std::isfinite(value.get<double>())) {
+      return Status::Error(where + "a code entry that is not a finite number");
+    }
     code.push_back(value.get<float>());
   }
   return std::optional<std::vector<float>>(std::move(code));

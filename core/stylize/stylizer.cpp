@@ -242,7 +242,6 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
         if (!code.ok()) errors[i] = code.status();
         else if (code.value()) {
           style_codes = torch::tensor(*code.value()).unsqueeze(0).expand_as(style_codes).contiguous();
-          styles[i]->fitted_code = true;
         }
       }
     } catch (const std::exception& e) {  // Not to escape the other thread; libtorch's first line.

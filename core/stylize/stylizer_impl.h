@@ -29,8 +29,6 @@ struct NamedStyle {
   // Whether the networks learnt this style (one of the bundle's labels), or it is named by its
   // clip alone: an example, fitted toward as a style clip is (posture_refinement.h).
   bool learnt = true;
-  // Whether its style code was fitted (style_code_file.h) rather than read off the clip.
-  bool fitted_code = false;
 };
 
 struct Stylizer::Impl {

@@ -30,9 +30,9 @@ std::pair<WindowBatch, WindowBatch> draw_pairs(const TrainingSet& data, std::mt1
         torch::nonzero((found > 0) & (content.styles != style)).flatten().slice(0, 0, batch - have);
     if (keep.size(0) == 0) continue;
     const auto pick = [&](const WindowBatch& b) {
-      return WindowBatch{b.features.index_select(0, keep), b.hip.index_select(0, keep), b.contacts.index_select(0, keep),
-                         b.styles.index_select(0, keep),   b.contents.index_select(0, keep),
-                         b.mirrored.index_select(0, keep)};
+      return WindowBatch{b.features.index_select(0, keep), b.hip.index_select(0, keep),
+                         b.contacts.index_select(0, keep), b.styles.index_select(0, keep),
+                         b.contents.index_select(0, keep), b.mirrored.index_select(0, keep)};
     };
     contents.push_back(pick(content));
     targets.push_back(pick(target));
@@ -72,8 +72,8 @@ torch::Tensor performed_posture(const nn::ModelBundle& models, const PostureMeas
   return measure.statistics(models.manifold()->decode(out.hip.detach(), out.latent));
 }
 
-double loss_of(const nn::ModelBundle& models, const PostureMeasure& measure, const std::pair<WindowBatch, WindowBatch>& pairs,
-               const torch::Tensor& code) {
+double loss_of(const nn::ModelBundle& models, const PostureMeasure& measure,
+               const std::pair<WindowBatch, WindowBatch>& pairs, const torch::Tensor& code) {
   if (!pairs.first.features.defined()) return std::nan("");
   torch::NoGradGuard no_grad;
   const torch::Tensor found = torch::ones({pairs.first.features.size(0)});
@@ -127,7 +127,9 @@ Result<StyleCodeFit> fit_style_code(const nn::ModelBundle& models, const Trainin
     adam.zero_grad();
     loss.backward();
     adam.step();
-    if ((step + 1) % 50 == 0) std::fprintf(stderr, "  %s: step %d, posture loss %.4f\n", style.c_str(), step + 1, loss.item<double>());
+    if ((step + 1) % 50 == 0) {
+      std::fprintf(stderr, "  %s: step %d, posture loss %.4f\n", style.c_str(), step + 1, loss.item<double>());
+    }
   }
   const torch::Tensor fitted = code.detach().contiguous();
   fit.train_after = loss_of(models, measure, train_pairs, fitted);
