@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -386,22 +387,26 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
     content_postures.push_back(content);
   }
   if (fitted.empty()) return;
+  // Each clip rendered once per content (an interpolation's steps share both).
+  using Rendering = std::pair<const PreparedMotion*, const WindowCodes*>;  // The clip, the content's codes.
+  std::map<Rendering, size_t> rendering_of;
   std::vector<TransferJob> restyling;
   for (size_t k : fitted) {
     const TransferJob& job = (*jobs)[k];
     for (const ResolvedStyle& entry : *styles[k]) {
+      if (!rendering_of.emplace(Rendering{&entry.motion(), job.content_codes}, restyling.size()).second) continue;
       restyling.push_back({&entry.motion(), &codes_of(entry), job.content_codes->mean_style(), &codes_of(entry),
                            &codes_of(entry), &entry.motion(), nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
     }
   }
   std::vector<torch::Tensor> restyled;
   run_transfer_jobs(impl, restyling, &restyled);
-  size_t next = 0;
   for (size_t i = 0; i < fitted.size(); ++i) {
     TransferJob& job = (*jobs)[fitted[i]];
     job.style_posture = content_postures[i].clone();
     for (const ResolvedStyle& entry : *styles[fitted[i]]) {
-      job.style_posture.add_(impl.posture_of(entry.motion()) - restyled[next++], entry.weight);
+      const torch::Tensor& rendered = restyled[rendering_of.at(Rendering{&entry.motion(), job.content_codes})];
+      job.style_posture.add_(impl.posture_of(entry.motion()) - rendered, entry.weight);
     }
   }
 }

@@ -151,5 +151,20 @@ TEST(PostureRefinement, ALearntNamedStyleIsTheNetworksAlone) {
   EXPECT_LT(mean_pose_distance(plain.value().clip, refined.value().clip), 1e-3);
 }
 
+TEST(PostureRefinement, AnInterpolationsStepsAreFittedAsTransfersAre) {
+  // The steps share the content and the clip: the clip is rendered for them once.
+  const InterpolateRequest sweep{sample_input(kWalk), {sample_input(kAngryWalk), ""}, {{0.5, 0, 0}, {1, 0, 0}}, 1.0};
+  auto steps = refining_stylizer().interpolate(sweep);
+  auto half = refining_stylizer().transfer(by_clip(kWalk, kAngryWalk, {0.5, 0, 0}));
+  auto whole = refining_stylizer().transfer(by_clip(kWalk, kAngryWalk, {1, 0, 0}));
+  ASSERT_TRUE(steps.ok() && half.ok() && whole.ok()) << steps.message();
+  ASSERT_EQ(steps.value().size(), 2u);
+  const double half_cm = mean_pose_distance(steps.value()[0].clip, half.value().clip);
+  const double whole_cm = mean_pose_distance(steps.value()[1].clip, whole.value().clip);
+  std::printf("interpolation against transfers: %.4f and %.4f cm\n", half_cm, whole_cm);
+  EXPECT_LT(half_cm, 0.3);  // Batched with other rows than a transfer: rounding.
+  EXPECT_LT(whole_cm, 0.3);
+}
+
 }  // namespace
 }  // namespace motionstyle::testing
