@@ -6,10 +6,11 @@
 # start where the bundle's are; windows are drawn with --style-balance 0.5 so that dataset 1's
 # 109 clips are seen (about a quarter of the draws) beside dataset 2's 2640.
 #
-#   scripts/train_palette.sh CACHE WORK OUT [TRANSFER_STEPS]
+#   scripts/train_palette.sh CACHE WORK OUT [TRANSFER_STEPS [TRANSFER_ARGS...]]
 # CACHE: built by `motionstyle-train cache --data DATASET2,DATASET1 --out CACHE` (README).
 set -euo pipefail
 cache=$1 work=$2 out=$3 transfer_steps=${4:-7000}
+extra=("${@:5}")  # More transfer-net options (run 3 added --classifier-weight 0.05).
 here=$(cd "$(dirname "$0")/.." && pwd)
 train=${MOTIONSTYLE_TRAIN:-$here/build/core/motionstyle-train}
 bundle=$here/models/default
@@ -28,4 +29,4 @@ mkdir -p "$work" "$out"
 # a style the content was taken in, so that the posture loss has a target (--paired-style).
 "$train" transfer_net "${common[@]}" --steps "$transfer_steps" --lr 2e-4 --init "$bundle/transfer_net.ckpt" \
   --posture-weight 8 --bounce-from-style --sway-from-style --timing-weight 4 --timing-bounce-weight 1 \
-  --timing-owns-rhythm --autocast-bf16 --paired-style 0.7 --checkpoint-every 250
+  --timing-owns-rhythm --autocast-bf16 --paired-style 0.7 --checkpoint-every 250 ${extra[@]+"${extra[@]}"}

@@ -115,6 +115,32 @@ bool reads_as_contact(const std::vector<Vec3>& tracked, int frames, int joints, 
   return false;
 }
 
+// Lifts the frames of `foot`'s swing before its first stance and after its last, where the
+// clip cuts that swing short and the foot still reads as touching: labels to keep say the foot
+// is in the air there, and a clip that starts (ends) with the foot down has no touch-down
+// (lift-off) at all where the content has one (a bow whose foot settles at frame 3). Inside a
+// swing between two stances the same frames only move a touch-down by a frame or two, which is
+// left alone.
+void lift_open_swings(std::vector<Vec3>* tracked, int frames, int joints, const ContactLabels& planted, int foot,
+                      const int slots[2], const Floors& floors) {
+  const auto touches = [&](int f) { return f < static_cast<int>(planted.size()) && planted[f][foot]; };
+  int first = 0, last = frames - 1;
+  while (first < frames && !touches(first)) ++first;
+  if (first == frames) return;  // Never down: no stance to cut a swing short.
+  while (!touches(last)) --last;
+  std::vector<double> lift(static_cast<size_t>(frames), 0.0);
+  const auto lift_if_touching = [&](int f) {
+    if (reads_as_contact(*tracked, frames, joints, f, slots, floors)) {
+      lift[f] = std::max(0.0, kSwingClearance - clearance(*tracked, joints, f, slots, floors));
+    }
+  };
+  for (int f = 0; f < first; ++f) lift_if_touching(f);
+  for (int f = last + 1; f < frames; ++f) lift_if_touching(f);
+  for (int f = 0; f < frames; ++f) {
+    for (int j = 0; j < 2; ++j) (*tracked)[static_cast<size_t>(f) * joints + slots[j]].y += lift[f];
+  }
+}
+
 // A pinned stance, and how far the pin moved each of the foot's two joints on the ground at the
 // stance's first and last frame.
 struct PinnedStance {
@@ -396,6 +422,7 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
     if (foot_lengths[foot] > 0) make_foot_rigid(tracked, frames, joints, feet[foot], floors, foot_lengths[foot]);
     lift_touches_beside(tracked, frames, joints, pinned, feet[foot], floors);
     lift_lingering_swing(tracked, frames, joints, planted, foot, feet[foot], floors);
+    if (labels != PlantedLabels::kDecoded) lift_open_swings(tracked, frames, joints, planted, foot, feet[foot], floors);
   }
 }
 

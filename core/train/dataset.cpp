@@ -185,6 +185,19 @@ Result<DatasetIndex> index_dataset(const std::string& paths) {
   return merged;
 }
 
+Result<DatasetIndex> without_styles(DatasetIndex index, const std::vector<std::string>& styles) {
+  for (const std::string& style : styles) {
+    if (index.style_index(style) < 0) return Status::Error("the data has no style named " + style);
+  }
+  const std::set<std::string> left_out(styles.begin(), styles.end());
+  index.clips.erase(std::remove_if(index.clips.begin(), index.clips.end(),
+                                   [&](const ClipEntry& clip) { return left_out.count(clip.style) > 0; }),
+                    index.clips.end());
+  if (index.clips.empty()) return Status::Error("leaving out those styles leaves no clips");
+  finish_index(&index);
+  return index;
+}
+
 Split split_of(const std::string& clip_name) {
   // Dataset 1 has about one take per (content, style): a tenth by hash would leave most of its
   // styles with no validation clip. Each style keeps one of its locomotion takes back instead,

@@ -39,6 +39,11 @@ Result<DatasetIndex> index_manifest(const std::string& csv_path);
 // name), so that each capture set's styles stay its own.
 Result<DatasetIndex> index_dataset(const std::string& paths);
 
+// `index` less every clip of the styles named (as the index labels them: "sad", "active-d1"):
+// a training set that leaves those styles out, so that their clips judge how a model does on
+// styles it never saw. Names it does not have are an error.
+Result<DatasetIndex> without_styles(DatasetIndex index, const std::vector<std::string>& styles);
+
 enum class Split { kTrain, kValidation };
 
 // Fixed by clip name alone, so that the split never changes when clips are added or the order

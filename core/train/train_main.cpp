@@ -26,7 +26,7 @@ namespace motionstyle {
 namespace {
 
 const char* kUsage =
-    "usage: motionstyle-train cache --data PATH --out FILE [--threads N]\n"
+    "usage: motionstyle-train cache --data PATH --out FILE [--threads N] [--without-styles A,B]\n"
     "       motionstyle-train MODEL --cache FILE [--work DIR] [--out DIR] [--steps N]\n"
     "                         [--batch N] [--lr F] [--seed N] [--threads N] [--beta F] [--mixup P]\n"
     "                         [--spread-weight F] [--style-weight F] [--classifier-weight F]\n"
@@ -43,7 +43,8 @@ const char* kUsage =
     "  cache: PATH is the unpacked Bandai-Namco folder (holding data/) or a CSV manifest with\n"
     "    the columns path, style, content, or several of them comma-separated (a style name an\n"
     "    earlier one has too becomes NAME-d1 for dataset 1, NAME-MANIFEST else). Writes the\n"
-    "    binary feature cache.\n"
+    "    binary feature cache. --without-styles: leave every clip of those styles out (named as\n"
+    "    the cache labels them, e.g. sad,active-d1), to judge a model on styles it never saw.\n"
     "  MODEL: contact_net | style_classifier | manifold | transfer_net (last: it needs the\n"
     "    other three in --out, frozen). Trains it on the cache's training\n"
     "    split, resuming from DIR/MODEL.ckpt (default work dir: build/training) if present,\n"
@@ -115,10 +116,15 @@ const char* kUsage =
 
 int run_cache(const std::vector<std::string>& args) {
   std::string data, out;
+  std::vector<std::string> left_out;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--data" && i + 1 < args.size()) data = args[++i];
     else if (args[i] == "--out" && i + 1 < args.size()) out = args[++i];
+    else if (args[i] == "--without-styles" && i + 1 < args.size()) {
+      std::stringstream list(args[++i]);
+      for (std::string name; std::getline(list, name, ',');) left_out.push_back(name);
+    }
     else if (args[i] == "--threads" && i + 1 < args.size()) threads = std::stoi(args[++i]);
     else {
       std::cerr << "motionstyle-train cache: unexpected argument '" << args[i] << "'\n" << kUsage;
@@ -130,6 +136,7 @@ int run_cache(const std::vector<std::string>& args) {
     return 2;
   }
   auto index = index_dataset(data);
+  if (index.ok() && !left_out.empty()) index = without_styles(std::move(index).value(), left_out);
   if (!index.ok()) {
     std::cerr << "motionstyle-train: " << index.message() << "\n";
     return 1;

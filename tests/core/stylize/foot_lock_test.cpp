@@ -133,6 +133,24 @@ TEST(FootLock, ATouchBesideAStanceWhoseFirstFrameReadsLiftedIsLiftedToo) {
   for (int f = 10; f < 30; ++f) EXPECT_NEAR(feet.left_clearance(f), 1.0, 1e-9) << f;  // The stance as it was.
 }
 
+// The clip starts with the left foot's last few frames of a swing, decoded down already: the
+// content's touch-down at frame 3 (a foot settling) is kept only if those frames read lifted.
+TEST(FootLock, ASwingCutShortByTheClipsStartIsLiftedWhereLabelsAreKept) {
+  Feet feet;
+  for (int f = 0; f < Feet::kFrames; ++f) {
+    feet.planted[f][0] = f >= 3;
+    feet.at(f, feet.ankle_l) = {6.0, 9.0, 0};
+    feet.at(f, feet.toe_l) = {21.0, 1.0, 0};
+  }
+  Feet kept = feet, decoded = feet;
+  lock_planted_feet(&kept.tracked, Feet::kFrames, kept.planted, {0, 0}, PlantedLabels::kKept);
+  for (int f = 0; f < 3; ++f) EXPECT_NEAR(kept.left_clearance(f), 3.5, 1e-9) << f;
+  for (int f = 3; f < Feet::kFrames; ++f) EXPECT_NEAR(kept.left_clearance(f), 1.0, 1e-9) << f;
+  // f_delta's reading is the network's, not a contact to keep: that foot stays down.
+  lock_planted_feet(&decoded.tracked, Feet::kFrames, decoded.planted);
+  for (int f = 0; f < 3; ++f) EXPECT_LT(decoded.left_clearance(f), 3.0) << f;
+}
+
 TEST(FootLock, AHeelRisingOffAPlantedToePivotsOnTheToeAtTheFootsLength) {
   Feet feet;
   // The toe is the lower joint (3 cm up against the ankle's 4), and over the stance's last

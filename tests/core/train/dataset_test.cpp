@@ -74,6 +74,26 @@ TEST(DatasetIndex, SeveralSourcesKeepEachSetsStylesApart) {
   EXPECT_NE(twice.message().find("is in two sources"), std::string::npos);
 }
 
+TEST(DatasetIndex, LeavesStylesOutByName) {
+  auto index = index_bandai_namco(make_layout());
+  ASSERT_TRUE(index.ok()) << index.message();
+  const size_t elderly = std::count_if(index.value().clips.begin(), index.value().clips.end(),
+                                       [](const ClipEntry& c) { return c.style == "elderly"; });
+  ASSERT_GT(elderly, 0u);
+  auto without = without_styles(index.value(), {"elderly", "youthful"});
+  ASSERT_TRUE(without.ok()) << without.message();
+  EXPECT_EQ(without.value().styles,
+            (std::vector<std::string>{"active", "exhausted", "feminine", "masculine", "normal"}));
+  for (const ClipEntry& clip : without.value().clips) {
+    EXPECT_NE(clip.style, "elderly");
+    EXPECT_NE(clip.style, "youthful");
+  }
+  EXPECT_LT(without.value().clips.size(), index.value().clips.size() - elderly + 1);
+  auto unknown = without_styles(index.value(), {"angry"});
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.message().find("angry"), std::string::npos);
+}
+
 TEST(DatasetIndex, ReadsACsvManifestWithRelativePaths) {
   const fs::path dir = fs::path(motionstyle::testing::scratch_dir()) / "motionstyle_manifest";
   fs::create_directories(dir / "clips");
