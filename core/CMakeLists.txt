@@ -13,6 +13,7 @@ add_library(motionstyle_motion
   motion/contacts.cpp
   motion/feature_mirror.cpp
   motion/features.cpp
+  motion/gait_loop.cpp
   motion/gltf_reader.cpp
   motion/gltf_writer.cpp
   motion/kinematics.cpp

@@ -14,6 +14,7 @@ add_executable(motionstyle_tests
   core/motion/contacts_test.cpp
   core/motion/feature_mirror_test.cpp
   core/motion/features_test.cpp
+  core/motion/gait_loop_test.cpp
   core/motion/gltf_test.cpp
   core/motion/kinematics_test.cpp
   core/motion/local_frame_test.cpp
@@ -63,6 +64,7 @@ gtest_discover_tests(motionstyle_nn_tests DISCOVERY_TIMEOUT 120)
 # Tests of the engine on the bundled model. No libtorch headers here: only the engine's own.
 add_executable(motionstyle_stylize_tests
   core/evaluation/evaluation_test.cpp
+  core/evaluation/example_pairs_test.cpp
   core/evaluation/posture_classifier_test.cpp
   core/evaluation/filmstrip_test.cpp
   core/evaluation/proportions_test.cpp

@@ -38,7 +38,11 @@ struct TransferJob {
   const PreparedMotion* content;
   const WindowCodes* content_codes;
   torch::Tensor target_style;         // [style_dim]
-  const WindowCodes* timing_target;   // Window k of the content takes window k mod W of these.
+  const WindowCodes* timing_target;
+  // The clip timing_target was encoded from: the content's windows take its contact timing over
+  // the same frames, the clip looped on its strides where it is shorter (looped_timing_codes;
+  // a run's windows are taken in turn instead, is_run).
+  const PreparedMotion* timing_motion;
   const WindowCodes* trajectory_target;
   const PreparedMotion* trajectory_motion;  // The clip trajectory_target was encoded from.
   const PreparedMotion* hip_from;     // Replaces the predicted hip when set.
@@ -50,6 +54,17 @@ struct TransferJob {
   torch::Tensor style_posture, fit_pull;
   double fit_share = 0;
 };
+
+// Whether a clip runs: both feet up on a tenth of its frames or more (as the evaluation reads a
+// run). A run's timing looped on its strides (looped_timing_codes) broke more of the stances
+// of a walk it timed than its windows taken in turn (14 of 94 touch-downs against 4 of 87 in
+// Transfer.EachStepIsOneStanceInTheWrittenClip): a run's stances are 4-5 frames, and at a walk's
+// hip speed the foot lock holds them less well. Runs keep their windows taken in turn.
+bool is_run(const ContactLabels& contacts) {
+  const ContactLabels clean = without_brief_runs(contacts);
+  const auto flight = std::count_if(clean.begin(), clean.end(), [](const auto& c) { return !c[0] && !c[1]; });
+  return !clean.empty() && flight >= 0.1 * static_cast<double>(clean.size());
+}
 
 torch::Tensor cyclic_rows(const torch::Tensor& rows, int64_t count) {
   return rows.index_select(0, torch::arange(count, torch::kInt64).remainder(rows.size(0)));
@@ -395,7 +410,7 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
     const TransferJob& job = (*jobs)[k];
     for (const ResolvedStyle& entry : *styles[k]) {
       if (!rendering_of.emplace(Rendering{&entry.motion(), job.content_codes}, restyling.size()).second) continue;
-      restyling.push_back({&entry.motion(), &codes_of(entry), job.content_codes->mean_style(), &codes_of(entry),
+      restyling.push_back({&entry.motion(), &codes_of(entry), job.content_codes->mean_style(), &codes_of(entry), nullptr,
                            &codes_of(entry), &entry.motion(), nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
     }
   }
@@ -456,7 +471,10 @@ std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const
     const WindowCodes& c = *job.content_codes;
     const StyleFactors& f = job.factors;
     style.push_back(torch::lerp(c.style, job.target_style.unsqueeze(0).expand_as(c.style), f.style));
-    timing.push_back(torch::lerp(c.contact_timing, cyclic_rows(job.timing_target->contact_timing, n), f.contact));
+    const torch::Tensor target_timing = f.contact > 0 && job.timing_motion && !is_run(job.timing_motion->analysis.contacts)
+                                            ? impl.looped_timing_codes(*job.timing_motion, job.content->plan)
+                                            : cyclic_rows(job.timing_target->contact_timing, n);
+    timing.push_back(torch::lerp(c.contact_timing, target_timing, f.contact));
     trajectory.push_back(torch::lerp(c.trajectory, cyclic_rows(job.trajectory_target->trajectory, n), f.trajectory));
     rows += n;
   }
@@ -581,7 +599,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
     const WindowCodes* trajectory = p.trajectory ? &codes[index.at(p.trajectory.get())] : target;
     const PreparedMotion* trajectory_motion = p.trajectory ? p.trajectory.get() : &lead.motion();
     jobs.push_back({p.content.get(), &codes[index.at(p.content.get())], target_style_code(p.style, codes_of), target,
-                    trajectory, trajectory_motion, p.hip_from.get(), requests[i].factors, requests[i].speed_scale,
+                    &lead.motion(), trajectory, trajectory_motion, p.hip_from.get(), requests[i].factors, requests[i].speed_scale,
                     {}, {}, 0});
     job_styles.push_back(&p.style);
     if (refines(*impl_, p.style)) refined.push_back(jobs.size() - 1);
@@ -636,8 +654,8 @@ Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateReque
   std::vector<const std::vector<ResolvedStyle>*> job_styles;
   std::vector<size_t> refined;
   for (const StyleFactors& f : request.steps) {
-    jobs.push_back({content.value().get(), &codes[0], target_style, &target_codes, &target_codes, &lead.motion(),
-                    nullptr, f, request.speed_scale, {}, {}, 0});
+    jobs.push_back({content.value().get(), &codes[0], target_style, &target_codes, &lead.motion(), &target_codes,
+                    &lead.motion(), nullptr, f, request.speed_scale, {}, {}, 0});
     job_styles.push_back(&target.value());
     if (refines(*impl_, target.value())) refined.push_back(jobs.size() - 1);
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/motion/gait_loop.h"
 #include "core/nn/precision.h"
 
 namespace motionstyle {
@@ -116,6 +117,21 @@ std::vector<WindowCodes> Stylizer::Impl::encode(const std::vector<const Prepared
   std::vector<WindowCodes> out;
   for (size_t i = 0; i < motions.size(); ++i) out.push_back({style[i], timing[i], trajectory[i]});
   return out;
+}
+
+torch::Tensor Stylizer::Impl::looped_timing_codes(const PreparedMotion& timing, const WindowPlan& layout) const {
+  const std::vector<int> source = gait_looped_frames(timing.analysis.contacts, timing.hip, 4, layout.frames());
+  std::vector<float> hip(source.size() * 4);
+  for (size_t f = 0; f < source.size(); ++f) {
+    std::copy_n(timing.hip.begin() + static_cast<std::ptrdiff_t>(source[f]) * 4, 4, hip.begin() + static_cast<std::ptrdiff_t>(f) * 4);
+  }
+  const torch::Tensor windows = windows_of(layout, hip, 4);
+  nn::TransferNet net = bundle->transfer_net();
+  nn::ContactNet contact_net = bundle->contact_net();
+  return in_batches(windows.size(0), PassKind::kDecides, [&](int64_t begin, int64_t end) {
+    const torch::Tensor h = windows.slice(0, begin, end);
+    return std::vector<torch::Tensor>{net->encode_contact_timing(torch::sigmoid(contact_net->forward(h)), h)};
+  })[0];
 }
 
 std::vector<torch::Tensor> Stylizer::Impl::encode_latents(const std::vector<const PreparedMotion*>& motions) const {

@@ -70,6 +70,10 @@ struct Stylizer::Impl {
 
   // The codes of every window of each motion, all windows sharing batches.
   std::vector<WindowCodes> encode(const std::vector<const PreparedMotion*>& motions) const;
+  // The contact-timing codes of `timing`'s hip velocity looped on its gait cycles (gait_loop.h)
+  // to `layout`'s length and cut by its windows: window k of a content takes what the timing
+  // clip does over the same frames, and a short clip goes on stepping in phase. [W, C, T/4].
+  torch::Tensor looped_timing_codes(const PreparedMotion& timing, const WindowPlan& layout) const;
   // The manifold's latent mean of every window of each motion.
   std::vector<torch::Tensor> encode_latents(const std::vector<const PreparedMotion*>& motions) const;
   // Manifold decoding of [N, T, 4] hip and [N, K, L] latents, batched: [N, T, F].

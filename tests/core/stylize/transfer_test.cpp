@@ -208,6 +208,37 @@ TEST(Transfer, EachStepIsOneStanceInTheWrittenClip) {
   EXPECT_LT(broken, 0.08 * touch_downs) << broken << " of " << touch_downs;
 }
 
+// Touch-downs per second of both feet over the mean interval between successive ones (a count
+// over the clip's length is off by a step's share of it on a 3 s clip).
+double cadence(const ClipAnalysis& motion) {
+  std::vector<int> touch_downs;
+  for (int foot = 0; foot < 2; ++foot) {
+    for (size_t f = 1; f < motion.contacts.size(); ++f) {
+      if (motion.contacts[f][foot] && !motion.contacts[f - 1][foot]) touch_downs.push_back(static_cast<int>(f));
+    }
+  }
+  std::sort(touch_downs.begin(), touch_downs.end());
+  if (touch_downs.size() < 2) return 0;
+  return (touch_downs.size() - 1) / ((touch_downs.back() - touch_downs.front()) * motion.clip.frame_time);
+}
+
+TEST(Transfer, ATimingClipOfAnotherLengthSetsItsOwnCadence) {
+  // Timed by a clip shorter than the content, the content's windows took the clip's windows in
+  // turn, the stepping's phase jumping at each repeat: a 3 s cut of a brisk walk (1.95 steps a
+  // second) gave the 9 s normal walk (1.65) 1.74, a 7 s walk of 1.71 gave 1.97. The clip is now
+  // looped on whole strides (gait_loop.h): 1.94 and 1.72.
+  Clip brisk = load_sample("dataset-2_walk_youthful_007");
+  brisk.values.assign(brisk.frame(60), brisk.frame(150));
+  brisk.frames = 90;
+  for (const Clip& timing : {brisk, load_sample("dataset-2_walk_masculine_003")}) {
+    const double wanted = cadence(analysed(timing));
+    TransferRequest request{sample_input(kWalk), {MotionInput{timing, {}}, ""}, std::nullopt, std::nullopt, {1, 1, 0}, 1.0};
+    auto result = bundled_stylizer().transfer(request);
+    ASSERT_TRUE(result.ok()) << result.message();
+    EXPECT_NEAR(cadence(analysed(result.value().clip)) / wanted, 1.0, 0.05) << wanted;
+  }
+}
+
 TEST(Transfer, AMotionOnTheSpotStaysOnTheSpot) {
   const MotionInput content = sample_input(kWave);
   TransferRequest request{content, {std::nullopt, "masculine"}, std::nullopt, std::nullopt, {1, 0, 0}, 1.0};
