@@ -21,6 +21,7 @@ const char* kUsage =
     "                        [--other-rigs FILE,FILE] [--examples-only] [--named-only] [--refine-steps N]\n"
     "                        [--refine-rate F] [--refine-content-scale F] [--refine-offset-units F]\n"
     "                        [--refine-leg-hold F] [--refine-motion-gate LOW HIGH] [--refine-named]\n"
+    "                        [--left-out-styles A,B]\n"
     "  PATH: the unpacked Bandai-Namco folder or a CSV manifest (path, style, content). Every\n"
     "  validation clip of at least S seconds (default 3) is cut to S seconds and restyled by\n"
     "  another validation clip of another style (--pairings N: N times, drawn with --seed and\n"
@@ -34,6 +35,8 @@ const char* kUsage =
     "  bf16, the networks' arithmetic (core/nn/precision.h). --no-contact-editing: leave out\n"
     "  the footstep and switching-legs experiments (the slowest part). --pictures: draw a few\n"
     "  transfers as SVG into DIR (docs/eval/ for docs/EVALUATION.md, which links them there).\n"
+    "  --left-out-styles: styles the model was trained without (motionstyle-train cache\n"
+    "  --without-styles): the examples table's style clips are every clip of those styles.\n"
     "  --contents-of, --style-clips-of: only validation clips whose names start with PREFIX\n"
     "  are contents, or style clips (one capture set's of several: PATH A,B and dataset-1_).\n"
     "  --other-rigs: clip files (BVH or glTF) of other rigs; the style experiment is repeated\n"
@@ -60,6 +63,10 @@ int main(int argc, char** argv) {
     else if (a == "--limit" && has_value) options.limit = std::stoi(argv[++i]);
     else if (a == "--contents-of" && has_value) options.content_prefix = argv[++i];
     else if (a == "--style-clips-of" && has_value) options.style_prefix = argv[++i];
+    else if (a == "--left-out-styles" && has_value) {
+      std::stringstream list(argv[++i]);
+      for (std::string name; std::getline(list, name, ',');) options.left_out_styles.push_back(name);
+    }
     else if (a == "--other-rigs" && has_value) {
       std::stringstream list(argv[++i]);
       for (std::string path; std::getline(list, path, ',');) {

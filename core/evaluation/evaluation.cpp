@@ -254,7 +254,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   const auto started = std::chrono::steady_clock::now();
   // Training clips: the FMD reference per style, and the posture classifier's examples.
   std::map<std::string, GaussianFit> training;
-  std::vector<EvalClip> validation;
+  std::vector<EvalClip> validation, left_out_clips;
   std::vector<std::vector<float>> posture_samples;
   std::vector<int> posture_labels;
   // The posture judge tells apart the classifier's styles and every other style of the data
@@ -267,6 +267,15 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     auto clip = read_bvh_file(entry.path);
     if (!clip.ok()) return Status::Error(entry.path + ": " + clip.message());
     const bool is_validation = split_of(entry.name) == Split::kValidation;
+    const bool left_out = std::find(options.left_out_styles.begin(), options.left_out_styles.end(), entry.style) !=
+                          options.left_out_styles.end();
+    if (left_out && !is_validation) {  // A style clip the model never saw, as the validation clips are.
+      const Clip style_clip = first_seconds(clip.value(), options.seconds);
+      auto analysis = analyse_clip(style_clip);
+      if (style_clip.frames * style_clip.frame_time >= options.seconds - 0.5 * style_clip.frame_time && analysis.ok()) {
+        left_out_clips.push_back({style_clip, std::move(analysis.value()), entry.style, entry.content, entry.name});
+      }
+    }
     const Clip cut = is_validation ? first_seconds(clip.value(), options.seconds) : clip.value();
     if (is_validation && cut.frames * cut.frame_time < options.seconds - 0.5 * cut.frame_time) continue;
     auto analysis = analyse_clip(cut);
@@ -335,11 +344,18 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
       if (named_with(c, options.content_prefix)) contents.push_back({&c.clip, c.style, c.content});
       if (named_with(c, options.style_prefix)) styles.push_back({&c.clip, c.style, c.content});
     }
-    const std::string of = options.style_prefix.empty() ? "" : " of " + options.style_prefix + "*";
+    for (const EvalClip& c : left_out_clips) styles.push_back({&c.clip, c.style, c.content});
+    std::string of = options.style_prefix.empty() ? "" : " of " + options.style_prefix + "*";
+    if (!options.left_out_styles.empty()) {
+      of = " and every clip of the styles left out by training (";
+      for (size_t i = 0; i < options.left_out_styles.size(); ++i) of += (i ? ", " : "") + options.left_out_styles[i];
+      of += ")";
+    }
     for (const bool same_content : {false, true}) {
       auto examples = evaluate_examples(
           stylizer, posture, labels,
-          example_pairs(contents, styles, options.seed, options.pairings, options.limit, same_content),
+          example_pairs(contents, styles, options.seed, options.pairings, options.limit, same_content,
+                        options.left_out_styles),
           (same_content ? "validation clips" + of + " of the content's motion" : "validation clips" + of),
           options.requests_per_batch);
       if (!examples.ok()) return examples.status();

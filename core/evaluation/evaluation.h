@@ -49,6 +49,10 @@ struct EvaluationOptions {
   bool examples_only = false;
   // Only the named styles (named_style_eval.h): each content asked for the bundle's names.
   bool named_only = false;
+  // Styles the model was trained without (motionstyle-train cache --without-styles): the table
+  // of style clips as examples draws its style clips from every clip of these (both splits: the
+  // model saw none), each compared against the validation clips of the other styles.
+  std::vector<std::string> left_out_styles;
 };
 
 // One row of the table; sums until finish().

@@ -22,7 +22,8 @@ double distance(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 std::vector<ExamplePair> example_pairs(const std::vector<ExampleClip>& contents, const std::vector<ExampleClip>& styles,
-                                       unsigned seed, int pairings, int limit, bool same_content) {
+                                       unsigned seed, int pairings, int limit, bool same_content,
+                                       const std::vector<std::string>& drawn) {
   // One clip per style to compare against: of a given content where the style has one.
   const auto clip_of = [&](const std::string& style, const std::string& content) -> const ExampleClip* {
     const ExampleClip* any = nullptr;
@@ -48,6 +49,7 @@ std::vector<ExamplePair> example_pairs(const std::vector<ExampleClip>& contents,
       for (size_t step = 0; step < order.size(); ++step) {
         const ExampleClip& s = styles[order[(next + step) % order.size()]];
         if (s.style == content.style || (same_content && s.content != content.content)) continue;
+        if (!drawn.empty() && std::find(drawn.begin(), drawn.end(), s.style) == drawn.end()) continue;
         next = (next + step + 1) % std::max<size_t>(1, order.size());
         ExamplePair pair{&content, &s, {}};
         for (const std::string& other : style_names) {

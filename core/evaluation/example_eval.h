@@ -49,8 +49,11 @@ struct ExampleRow {
 // The pairs of `contents` and `styles` (validation clips): each content with the next style clip
 // of another style in a shuffle by `seed` (with `same_content`, only clips of the content's own
 // motion, and contents without one left out), `pairings` times, at most `limit` pairs (0: all).
+// With `drawn`, only clips of those styles are drawn as the pairs' style clips (styles a model
+// was trained without); each is still compared against a clip of every other style of `styles`.
 std::vector<ExamplePair> example_pairs(const std::vector<ExampleClip>& contents, const std::vector<ExampleClip>& styles,
-                                       unsigned seed, int pairings, int limit, bool same_content);
+                                       unsigned seed, int pairings, int limit, bool same_content,
+                                       const std::vector<std::string>& drawn = {});
 
 // Restyles every pair at style 1.0 (batched `batch` requests at a time) and measures it.
 // `labels`: the judge's classes (the stylizer's style labels).
