@@ -410,8 +410,8 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
     const TransferJob& job = (*jobs)[k];
     for (const ResolvedStyle& entry : *styles[k]) {
       if (!rendering_of.emplace(Rendering{&entry.motion(), job.content_codes}, restyling.size()).second) continue;
-      restyling.push_back({&entry.motion(), &codes_of(entry), job.content_codes->mean_style(), &codes_of(entry), nullptr,
-                           &codes_of(entry), &entry.motion(), nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
+      restyling.push_back({&entry.motion(), &codes_of(entry), job.content_codes->mean_style(), &codes_of(entry),
+                           nullptr, &codes_of(entry), &entry.motion(), nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
     }
   }
   std::vector<torch::Tensor> restyled;
@@ -471,9 +471,9 @@ std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const
     const WindowCodes& c = *job.content_codes;
     const StyleFactors& f = job.factors;
     style.push_back(torch::lerp(c.style, job.target_style.unsqueeze(0).expand_as(c.style), f.style));
-    const torch::Tensor target_timing = f.contact > 0 && job.timing_motion && !is_run(job.timing_motion->analysis.contacts)
-                                            ? impl.looped_timing_codes(*job.timing_motion, job.content->plan)
-                                            : cyclic_rows(job.timing_target->contact_timing, n);
+    const bool looped = f.contact > 0 && job.timing_motion && !is_run(job.timing_motion->analysis.contacts);
+    const torch::Tensor target_timing = looped ? impl.looped_timing_codes(*job.timing_motion, job.content->plan)
+                                               : cyclic_rows(job.timing_target->contact_timing, n);
     timing.push_back(torch::lerp(c.contact_timing, target_timing, f.contact));
     trajectory.push_back(torch::lerp(c.trajectory, cyclic_rows(job.trajectory_target->trajectory, n), f.trajectory));
     rows += n;
@@ -599,8 +599,8 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
     const WindowCodes* trajectory = p.trajectory ? &codes[index.at(p.trajectory.get())] : target;
     const PreparedMotion* trajectory_motion = p.trajectory ? p.trajectory.get() : &lead.motion();
     jobs.push_back({p.content.get(), &codes[index.at(p.content.get())], target_style_code(p.style, codes_of), target,
-                    &lead.motion(), trajectory, trajectory_motion, p.hip_from.get(), requests[i].factors, requests[i].speed_scale,
-                    {}, {}, 0});
+                    &lead.motion(), trajectory, trajectory_motion, p.hip_from.get(), requests[i].factors,
+                    requests[i].speed_scale, {}, {}, 0});
     job_styles.push_back(&p.style);
     if (refines(*impl_, p.style)) refined.push_back(jobs.size() - 1);
   }

@@ -123,7 +123,7 @@ torch::Tensor Stylizer::Impl::looped_timing_codes(const PreparedMotion& timing, 
   const std::vector<int> source = gait_looped_frames(timing.analysis.contacts, timing.hip, 4, layout.frames());
   std::vector<float> hip(source.size() * 4);
   for (size_t f = 0; f < source.size(); ++f) {
-    std::copy_n(timing.hip.begin() + static_cast<std::ptrdiff_t>(source[f]) * 4, 4, hip.begin() + static_cast<std::ptrdiff_t>(f) * 4);
+    std::copy_n(timing.hip.data() + static_cast<size_t>(source[f]) * 4, 4, hip.data() + f * 4);
   }
   const torch::Tensor windows = windows_of(layout, hip, 4);
   nn::TransferNet net = bundle->transfer_net();

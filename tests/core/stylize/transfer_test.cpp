@@ -232,7 +232,8 @@ TEST(Transfer, ATimingClipOfAnotherLengthSetsItsOwnCadence) {
   brisk.frames = 90;
   for (const Clip& timing : {brisk, load_sample("dataset-2_walk_masculine_003")}) {
     const double wanted = cadence(analysed(timing));
-    TransferRequest request{sample_input(kWalk), {MotionInput{timing, {}}, ""}, std::nullopt, std::nullopt, {1, 1, 0}, 1.0};
+    TransferRequest request{sample_input(kWalk), {MotionInput{timing, {}}, ""}, std::nullopt, std::nullopt, {1, 1, 0},
+                            1.0};
     auto result = bundled_stylizer().transfer(request);
     ASSERT_TRUE(result.ok()) << result.message();
     EXPECT_NEAR(cadence(analysed(result.value().clip)) / wanted, 1.0, 0.05) << wanted;
