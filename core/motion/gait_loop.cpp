@@ -31,6 +31,10 @@ std::vector<int> gait_looped_frames(const ContactLabels& labels, const std::vect
   const int length = std::min(static_cast<int>(contacts.size()), static_cast<int>(hip.size()) / std::max(1, channels));
   std::vector<int> out(static_cast<size_t>(frames));
   if (length == 0) return out;
+  if (frames <= length) {  // Long enough: the clip as it is.
+    for (int f = 0; f < frames; ++f) out[f] = f;
+    return out;
+  }
   // The span [first, last) of whole strides (as long as from one touch-down of a foot to a later
   // one) whose ends are most alike: its seam may lie anywhere in the stride, as long as the two
   // ends are at the same point of it, so that it need not cut where the hips jolt (a touch-down).

@@ -16,7 +16,7 @@ namespace motionstyle {
 // compared) is used, the longer where two are as alike: a clip that sets off or slows down is
 // looped where its stride is steady, and the seam falls where the hips move smoothly, not at a
 // touch-down's jolt. A clip in which neither foot touches down twice (it stands, or is under
-// one stride) repeats whole.
+// one stride) repeats whole; a clip of at least `frames` frames plays as it is.
 std::vector<int> gait_looped_frames(const ContactLabels& contacts, const std::vector<float>& hip, int channels,
                                     int frames);
 
