@@ -41,7 +41,7 @@ struct TransferJob {
   const WindowCodes* timing_target;
   // The clip timing_target was encoded from: the content's windows take its contact timing over
   // the same frames, the clip looped on its strides where it is shorter (looped_timing_codes;
-  // a run's windows are taken in turn instead, is_run).
+  // a run's windows, and those of a clip of the content's length, are taken in turn, is_run).
   const PreparedMotion* timing_motion;
   const WindowCodes* trajectory_target;
   const PreparedMotion* trajectory_motion;  // The clip trajectory_target was encoded from.
@@ -471,7 +471,10 @@ std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const
     const WindowCodes& c = *job.content_codes;
     const StyleFactors& f = job.factors;
     style.push_back(torch::lerp(c.style, job.target_style.unsqueeze(0).expand_as(c.style), f.style));
-    const bool looped = f.contact > 0 && job.timing_motion && !is_run(job.timing_motion->analysis.contacts);
+    // A clip of the content's length has the content's windows already: its own codes, as
+    // encoded with every clip's (the same numbers, not a pass of other batch sizes).
+    const bool looped = f.contact > 0 && job.timing_motion && job.timing_motion->frames() != job.content->frames() &&
+                        !is_run(job.timing_motion->analysis.contacts);
     const torch::Tensor target_timing = looped ? impl.looped_timing_codes(*job.timing_motion, job.content->plan)
                                                : cyclic_rows(job.timing_target->contact_timing, n);
     timing.push_back(torch::lerp(c.contact_timing, target_timing, f.contact));
