@@ -7,6 +7,9 @@ namespace {
 
 // Frames on each side of a seam whose hip velocities are compared.
 constexpr int kSeamFrames = 2;
+// Spans of at most this many strides are tried: the search costs strides x this x a span's
+// frames, which for a 10 min timing clip and every pair of touch-downs would be billions.
+constexpr int kMostLoopedStrides = 8;
 
 // Mean squared difference of the hip velocity around frames a and b (frames x channels).
 double seam_jump(const std::vector<float>& hip, int channels, int length, int a, int b) {
@@ -46,7 +49,7 @@ std::vector<int> gait_looped_frames(const ContactLabels& labels, const std::vect
       if (contacts[f][foot] && !contacts[f - 1][foot]) touch_downs.push_back(f);
     }
     for (size_t i = 0; i < touch_downs.size(); ++i) {
-      for (size_t j = i + 1; j < touch_downs.size(); ++j) {
+      for (size_t j = i + 1; j < touch_downs.size() && j <= i + kMostLoopedStrides; ++j) {
         const int period = touch_downs[j] - touch_downs[i];
         for (int a = touch_downs[i]; a < touch_downs[j] && a + period < length; ++a) {
           const double jump = seam_jump(hip, channels, length, a, a + period);

@@ -10,7 +10,7 @@ namespace motionstyle {
 
 // For each of `frames` frames, the frame of a clip with `contacts` that plays there: the clip's
 // own frames up to some frame, then the span of whole strides back from there (as long as from
-// a touch-down of one foot to a later one of the same foot) over and over, so that each repeat
+// a touch-down of one foot to a later one of the same foot, at most eight strides) over and over, so that each repeat
 // starts at the point of the stride where the one before ends. Of those spans, the one whose
 // ends move most alike (`hip`, frames x `channels`: the hip velocity, frames around each end
 // compared) is used, the longer where two are as alike: a clip that sets off or slows down is

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/metrics/contact_metrics.h"
 #include "core/motion/bvh.h"
 #include "core/motion/loop.h"
 #include "core/motion/message_text.h"
@@ -55,15 +56,13 @@ struct TransferJob {
   double fit_share = 0;
 };
 
-// Whether a clip runs: both feet up on a tenth of its frames or more (as the evaluation reads a
-// run). A run's timing looped on its strides (looped_timing_codes) broke more of the stances
+// Whether a clip runs: both feet up on kRunFlightFraction of its frames or more (as the
+// evaluation reads a run). A run's timing looped on its strides (looped_timing_codes) broke more of the stances
 // of a walk it timed than its windows taken in turn (14 of 94 touch-downs against 4 of 87 in
 // Transfer.EachStepIsOneStanceInTheWrittenClip): a run's stances are 4-5 frames, and at a walk's
 // hip speed the foot lock holds them less well. Runs keep their windows taken in turn.
 bool is_run(const ContactLabels& contacts) {
-  const ContactLabels clean = without_brief_runs(contacts);
-  const auto flight = std::count_if(clean.begin(), clean.end(), [](const auto& c) { return !c[0] && !c[1]; });
-  return !clean.empty() && flight >= 0.1 * static_cast<double>(clean.size());
+  return flight_fraction(without_brief_runs(contacts)) >= kRunFlightFraction;
 }
 
 torch::Tensor cyclic_rows(const torch::Tensor& rows, int64_t count) {
@@ -465,6 +464,8 @@ std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const
                                                std::vector<torch::Tensor>* postures) {
   std::vector<torch::Tensor> style, timing, trajectory, replaced_hip;
   std::vector<int64_t> replaced_rows;
+  // Looped timing codes per (timing clip, content): an interpolation's steps share them.
+  std::map<std::pair<const PreparedMotion*, const PreparedMotion*>, torch::Tensor> looped_timing;
   int64_t rows = 0;
   for (const TransferJob& job : jobs) {
     const int64_t n = job.content->plan.count();
@@ -475,8 +476,14 @@ std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const
     // encoded with every clip's (the same numbers, not a pass of other batch sizes).
     const bool looped = f.contact > 0 && job.timing_motion && job.timing_motion->frames() != job.content->frames() &&
                         !is_run(job.timing_motion->analysis.contacts);
-    const torch::Tensor target_timing = looped ? impl.looped_timing_codes(*job.timing_motion, job.content->plan)
-                                               : cyclic_rows(job.timing_target->contact_timing, n);
+    torch::Tensor target_timing;
+    if (looped) {
+      torch::Tensor& codes = looped_timing[{job.timing_motion, job.content}];
+      if (!codes.defined()) codes = impl.looped_timing_codes(*job.timing_motion, job.content->plan);
+      target_timing = codes;
+    } else {
+      target_timing = cyclic_rows(job.timing_target->contact_timing, n);
+    }
     timing.push_back(torch::lerp(c.contact_timing, target_timing, f.contact));
     trajectory.push_back(torch::lerp(c.trajectory, cyclic_rows(job.trajectory_target->trajectory, n), f.trajectory));
     rows += n;
