@@ -450,20 +450,38 @@ Result<Track> read_track(const json& document, BufferData* buffers, const Sample
   return track;
 }
 
-// The key rate: from the spacing of the most-keyed track, snapped to a common rate.
-double key_rate(const std::vector<const Track*>& tracks) {
+constexpr double kCommonRates[] = {24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 90.0, 120.0};
+
+// Whether every key of every track, counted from `start`, falls on a frame of `rate`.
+bool keys_on_frames(const std::vector<const Track*>& tracks, double start, double rate) {
+  for (const Track* t : tracks) {
+    for (const float time : t->times) {
+      const double frame = (time - start) * rate;
+      if (std::fabs(frame - std::round(frame)) > 0.02) return false;
+    }
+  }
+  return true;
+}
+
+// The key rate: the lowest common frame rate whose frames hold every key (Babylon.js writes a
+// 30 fps clip's keys every 0.1 s, and its last at 31/30 s: read at 10 fps, the loop's last frame
+// would be lost), else the spacing of the most-keyed track's keys, snapped to a common rate.
+double key_rate(const std::vector<const Track*>& tracks, double start) {
   const Track* longest = nullptr;
   for (const Track* t : tracks) {
     if (!longest || t->times.size() > longest->times.size()) longest = t;
   }
   if (!longest || longest->times.size() < 2) return 30.0;
+  for (const double common : kCommonRates) {
+    if (keys_on_frames(tracks, start, common)) return common;
+  }
   std::vector<double> gaps;
   for (size_t i = 1; i < longest->times.size(); ++i) gaps.push_back(longest->times[i] - longest->times[i - 1]);
   std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
   const double gap = gaps[gaps.size() / 2];
   if (!(gap > 0)) return 30.0;
   const double rate = std::clamp(1.0 / gap, 1.0, 240.0);
-  for (const double common : {24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 90.0, 120.0}) {
+  for (const double common : kCommonRates) {
     if (std::fabs(rate - common) < 0.01 * common) return common;
   }
   return rate;
@@ -772,7 +790,7 @@ Result<GltfClip> parse_gltf(std::string_view bytes, const BvhLimits& limits, con
       end = std::max<double>(end, track.times.back());
     }
   }
-  const double rate = key_rate(all);
+  const double rate = key_rate(all, start);
   const double frames_needed = std::round((end - start) * rate) + 1;
   if (!(frames_needed >= 1) || frames_needed > limits.max_frames ||
       frames_needed * (6 + 6 * static_cast<double>(joints.size())) > static_cast<double>(limits.max_values)) {

@@ -17,6 +17,8 @@ constexpr double kLoopCloses = 0.04;
 constexpr double kLoopRepeats = 0.005;
 // ... or within this many of the clip's median frame-to-frame changes.
 constexpr double kLoopStepsClose = 1.5;
+// ... and is the first pose again within this share of one.
+constexpr double kLoopRepeatsSteps = 0.5;
 
 // The top-most joint with position channels: the one that carries the body's travel.
 int travelling_joint(const Skeleton& skeleton) {
@@ -76,13 +78,18 @@ std::optional<LoopCycle> find_loop(const Clip& clip, const JointNameMap& names, 
   std::vector<double> steps;
   for (int f = 1; f < clip.frames; ++f) steps.push_back(pose_distance(f, f - 1));
   std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-  const double tolerance = std::max(kLoopCloses * legs.value(), kLoopStepsClose * steps[steps.size() / 2]);
+  const double frame_step = steps[steps.size() / 2];
+  const double tolerance = std::max(kLoopCloses * legs.value(), kLoopStepsClose * frame_step);
   const double height_change = std::fabs(poses.position(last, hips).y - poses.position(0, hips).y);
   const bool closes = distance <= tolerance && height_change <= tolerance;
   if (!closes && !even_if_open) return std::nullopt;
 
   LoopCycle cycle;
-  cycle.last_repeats_first = distance < kLoopRepeats * legs.value();
+  // Nearer its first pose than half a frame's move, the last frame is that pose again: played
+  // as a frame of its own, the loop would stand still for most of a frame at every seam (Xbot's
+  // walk: its last frame a fifth of a frame's move short of its first, its planted foot stalled
+  // on a belt that runs on).
+  cycle.last_repeats_first = distance < kLoopRepeats * legs.value() || distance < kLoopRepeatsSteps * frame_step;
   cycle.frames = cycle.last_repeats_first ? clip.frames - 1 : clip.frames;
   Vec3 travel = poses.position(last, hips) - poses.position(0, hips);
   // A last frame one step short of the first pose: the cycle closes one frame's move later.
@@ -116,7 +123,7 @@ Clip cut_cycle(const Clip& repeated, const LoopCycle& cycle, int index) {
   const PoseSequence all = decode_poses(repeated);
   const int first = index * cycle.frames, next = first + cycle.frames;
   const int frames = cycle.frames + (cycle.last_repeats_first ? 1 : 0);
-  // An open cycle (its last frame the one before its first, as Xbot's walk is cut) of enough
+  // An open cycle (its last frame the one before its first, as Xbot's run is cut) of enough
   // frames is cut closed: its frames spread over the whole cycle, a frame's worth faster, so
   // that its last is its first pose again, moved on by the travel. A player that wraps at the
   // last keyframe (three.js, glTF viewers) then shows no seam where the input jumped a frame's

@@ -20,7 +20,8 @@ constexpr double kLoopBelowSeconds = 2.0;
 // One cycle of a looping clip.
 struct LoopCycle {
   int frames = 0;                   // Frames of one cycle: the clip's, less a last frame that repeats the first.
-  bool last_repeats_first = false;  // The clip's last frame is its first pose again (as game loops are cut).
+  bool last_repeats_first = false;  // The clip's last frame is its first pose again (as game loops are cut), or
+                                    // nearer it than half a frame's move.
   Vec3 travel;                      // How far the hips move over one cycle (world, cm; y is 0).
 };
 

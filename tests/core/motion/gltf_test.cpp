@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/motion/kinematics.h"
@@ -233,6 +234,67 @@ TEST(GltfNodeTree, AnswerGoesBackIntoTheNodesAndReadsAgain) {
   const nlohmann::json before = glb_json(bytes), after = glb_json(written.value());
   EXPECT_EQ(before["nodes"], after["nodes"]);
   EXPECT_FALSE(after.contains("skins"));
+}
+
+// The GLB `glb` (one buffer, its BIN chunk) with every animation sampler keeping only the keys
+// `keep` lists, as an exporter that thins keys writes it (Babylon.js: a 30 fps clip keyed every
+// 0.1 s, and its last key where the clip ends). Each thinned accessor is appended to the BIN.
+std::string with_keys_kept(const std::string& glb, const std::vector<int>& keep) {
+  nlohmann::json document = glb_json(glb);
+  uint32_t length = 0;
+  std::memcpy(&length, glb.data() + 12, 4);
+  std::string bin = glb.substr(20 + length + 8);
+  std::map<int, int> thinned;  // Accessor -> its thinned copy.
+  const auto thin = [&](int accessor) {
+    if (thinned.count(accessor)) return thinned[accessor];
+    nlohmann::json a = document["accessors"][accessor];
+    const int components = a["type"] == "SCALAR" ? 1 : a["type"] == "VEC3" ? 3 : 4;
+    const size_t from = document["bufferViews"][a["bufferView"].get<int>()].value("byteOffset", 0) + a.value("byteOffset", 0);
+    const size_t offset = bin.size();
+    for (const int k : keep) bin += bin.substr(from + static_cast<size_t>(k) * components * 4, components * 4);
+    document["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bin.size() - offset}});
+    a["bufferView"] = document["bufferViews"].size() - 1;
+    a["count"] = keep.size();
+    a.erase("byteOffset");
+    a.erase("min");
+    a.erase("max");
+    document["accessors"].push_back(a);
+    return thinned[accessor] = static_cast<int>(document["accessors"].size()) - 1;
+  };
+  for (auto& sampler : document["animations"][0]["samplers"]) {
+    sampler["input"] = thin(sampler["input"].get<int>());
+    sampler["output"] = thin(sampler["output"].get<int>());
+  }
+  document["buffers"][0]["byteLength"] = bin.size();
+  std::string out = with_json(glb, document);
+  std::memcpy(&length, out.data() + 12, 4);
+  const uint32_t bin_length = static_cast<uint32_t>(bin.size()), total = static_cast<uint32_t>(20 + length + 8 + bin.size());
+  out = out.substr(0, 20 + length + 4) + "BIN" + std::string(1, '\0') + bin;
+  std::memcpy(out.data() + 20 + length, &bin_length, 4);
+  std::memcpy(out.data() + 8, &total, 4);
+  return out;
+}
+
+TEST(GltfNodeTree, KeysThinnedToATenthOfASecondAreReadAtTheRateTheyWereCutFrom) {
+  const std::string bytes = rig_file("walk_node_tree.glb");
+  const Clip whole = parse_gltf(bytes).value().clip;  // 46 frames at 30 fps.
+  std::vector<int> keep;
+  for (int k = 0; k < 44; k += 3) keep.push_back(k);
+  keep.push_back(44);  // The last key a frame after the last tenth of a second.
+  auto read = parse_gltf(with_keys_kept(bytes, keep));
+  ASSERT_TRUE(read.ok()) << read.message();
+  const Clip& clip = read.value().clip;
+  // Read at 10 fps (the keys' usual spacing) it would end a frame early or late; at 30 fps every
+  // key is a frame, and the frames between them are the keys' interpolation.
+  EXPECT_NEAR(clip.fps(), 30.0, 1e-9);
+  ASSERT_EQ(clip.frames, 45);
+  for (const int k : keep) {
+    Clip one = clip, original = whole;
+    one.values.assign(clip.frame(k), clip.frame(k) + clip.stride());
+    original.values.assign(whole.frame(k), whole.frame(k) + whole.stride());
+    one.frames = original.frames = 1;
+    EXPECT_LT(largest_difference(original, one), 1e-3) << "key " << k;
+  }
 }
 
 TEST(GltfCompressedMesh, ReadsTheSkinOfAFileWhoseMeshIsDracoCompressed) {

@@ -96,6 +96,34 @@ TEST(Loop, ACycleRepeatedAndCutAgainIsTheCycleAndItsEndsMeet) {
   EXPECT_LT(seam, 1.5 * step + 0.5);
 }
 
+// A cycle whose last frame is less than half a frame's move short of its first pose (Xbot's walk):
+// that frame is the first pose again, not a frame of its own, or every repeat would stand
+// still for most of a frame at the seam.
+TEST(Loop, ALastFrameNearerTheFirstPoseThanHalfAFramesMoveRepeatsIt) {
+  Clip cycle = walk_cycle();
+  const int last = cycle.frames - 1;
+  // The last frame the first pose again, where the walk's last frame stands (its positions),
+  // then two fifths of the way back to the frame before (Xbot's is a fifth, in a walk of longer frames).
+  for (int j = 0; j < cycle.skeleton->joint_count(); ++j) {
+    const Skeleton::Joint& joint = cycle.skeleton->joint(j);
+    for (size_t c = 0; c < joint.channels.size(); ++c) {
+      const int i = joint.first_channel + static_cast<int>(c);
+      const double at_seam = joint.channels[c] < Channel::kXrotation ? cycle.frame(last)[i] : cycle.frame(0)[i];
+      cycle.frame(last)[i] = 0.6 * at_seam + 0.4 * cycle.frame(last - 1)[i];
+    }
+  }
+  const auto loop = find_loop(cycle);
+  ASSERT_TRUE(loop);
+  EXPECT_TRUE(loop->last_repeats_first);
+  EXPECT_EQ(loop->frames, cycle.frames - 1);
+  // Cut a whole frame short, it is a frame of its own (AnOpenCycleIsCutClosed).
+  cycle.frames -= 1;
+  cycle.values.resize(static_cast<size_t>(cycle.frames) * cycle.stride());
+  const auto open = find_loop(cycle);
+  ASSERT_TRUE(open);
+  EXPECT_FALSE(open->last_repeats_first);
+}
+
 // A cycle cut open (its last frame the one before its first, as Xbot's walk is) is cut closed
 // from its repeats: the last frame its first pose again, one stride on, so that a player that
 // wraps at the last keyframe shows no seam; the frames in between are the cycle's, a frame's
