@@ -81,8 +81,8 @@ RootTrajectory midpoint(const RootTrajectory& a, const RootTrajectory& b) {
 class Table {
  public:
   Table(const Stylizer& stylizer, const std::map<std::string, GaussianFit>* training_velocities,
-        const PostureClassifier* posture, const std::vector<std::string>* posture_labels)
-      : stylizer_(stylizer), training_(training_velocities), posture_(posture), posture_labels_(posture_labels) {}
+        const PostureClassifier* posture, const PostureClassifier* full, const std::vector<std::string>* posture_labels)
+      : stylizer_(stylizer), training_(training_velocities), posture_(posture), full_(full), posture_labels_(posture_labels) {}
 
   int kind_row(const std::string& kind, const std::string& method,
                EvaluationRow::Section section = EvaluationRow::Section::kByKind) {
@@ -160,12 +160,16 @@ class Table {
     const int posture_verdict = posture_->classify(judged);
     const auto& labels = *posture_labels_;
     const bool posture_recognised = posture_verdict >= 0 && labels[posture_verdict] == expect.style;
+    const int full_verdict = full_->classify(judged);
+    const bool full_recognised = full_verdict >= 0 && labels[full_verdict] == expect.style;
     r.style_accuracy += recognised;
     r.posture_accuracy += posture_recognised;
-    std::array<double, 3>& per_style = r.by_style[expect.style];
+    r.full_accuracy += full_recognised;
+    std::array<double, 4>& per_style = r.by_style[expect.style];
     per_style[0] += 1;
     per_style[1] += recognised;
     per_style[2] += posture_recognised;
+    per_style[3] += full_recognised;
     if (posture_verdict >= 0) ++r.posture_verdicts[expect.style][labels[posture_verdict]];
     const double spread = posture_spread_cm(judged);
     r.spread_by_style[expect.style] += spread;
@@ -182,9 +186,11 @@ class Table {
       r.angle /= n;
       r.style_accuracy /= n;
       r.posture_accuracy /= n;
+      r.full_accuracy /= n;
       for (auto& [style, counts] : r.by_style) {
         counts[1] /= counts[0];
         counts[2] /= counts[0];
+        counts[3] /= counts[0];
         r.spread_by_style[style] /= counts[0];
       }
       r.spread_cm /= n;
@@ -216,6 +222,7 @@ class Table {
   const Stylizer& stylizer_;
   const std::map<std::string, GaussianFit>* training_;
   const PostureClassifier* posture_;
+  const PostureClassifier* full_;
   const std::vector<std::string>* posture_labels_;
   std::vector<EvaluationRow> rows_;
   std::vector<ContactChangeCounts> counts_;
@@ -255,7 +262,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   // Training clips: the FMD reference per style, and the posture classifier's examples.
   std::map<std::string, GaussianFit> training;
   std::vector<EvalClip> validation, left_out_clips;
-  std::vector<std::vector<float>> posture_samples;
+  std::vector<std::vector<float>> posture_samples, full_samples;
   std::vector<int> posture_labels;
   // The posture judge tells apart the classifier's styles and every other style of the data
   // (the bundle's styles by example among them), which the bundled classifier cannot name.
@@ -291,10 +298,15 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
         posture_samples.push_back(std::move(w));
         posture_labels.push_back(static_cast<int>(label - labels.begin()));
       }
+      for (auto& w : motion_statistics(analysis.value().features)) full_samples.push_back(std::move(w));
     }
   }
   const PostureClassifier posture =
       PostureClassifier::Train(posture_samples, posture_labels, static_cast<int>(labels.size()));
+  // The judge of the full-feature row: posture and speeds. The content's hip velocity is
+  // the answer's at default factors, so what it adds to the posture judge is how fast the limbs move.
+  const PostureClassifier full = PostureClassifier::Train(full_samples, posture_labels, static_cast<int>(labels.size()),
+                                                          JudgedStatistics::kPostureAndSpeeds);
   if (validation.size() < 2) return Status::Error("fewer than two validation clips of the required length");
 
   // Pairs: each validation clip as content, styled by the next one (in a shuffled order) of
@@ -328,7 +340,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     for (const EvalClip& c : validation) {
       if (named_with(c, options.content_prefix)) contents.push_back({&c.clip, c.style});
     }
-    auto named = evaluate_named_styles(stylizer, posture, labels, contents, options.seed, options.pairings,
+    auto named = evaluate_named_styles(stylizer, posture, full, labels, contents, options.seed, options.pairings,
                                        options.requests_per_batch);
     if (!named.ok()) return named.status();
     report.named = std::move(named).value();
@@ -368,7 +380,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     return report;
   }
 
-  Table table(stylizer, &training, &posture, &labels);
+  Table table(stylizer, &training, &posture, &full, &labels);
   // Rows in the order of the table.
   const int style1 = table.row("Style 1.0", kOurs);
   const int style1_content = table.row("Style 1.0", kContent);
@@ -589,11 +601,14 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     report.real_accuracy += verdict.ok() && verdict.value().predicted == c.style;
     const int p = posture.classify(c.analysis.features);
     report.real_posture_accuracy += p >= 0 && labels[p] == c.style;
+    const int q = full.classify(c.analysis.features);
+    report.real_full_accuracy += q >= 0 && labels[q] == c.style;
   }
   for (auto& [style, spread] : report.real_spread_by_style) spread /= real_per_style[style];
   report.real_clips = static_cast<int>(validation.size());
   report.real_accuracy /= std::max<size_t>(1, validation.size());
   report.real_posture_accuracy /= std::max<size_t>(1, validation.size());
+  report.real_full_accuracy /= std::max<size_t>(1, validation.size());
   report.rows = table.finish();
   report.pairs = static_cast<int>(pairs.size());
   report.data_foot_skating = data_skating / std::max<size_t>(1, pairs.size());
@@ -628,12 +643,13 @@ std::string EvaluationReport::markdown() const {
   out.precision(3);
   out << "\nThe judges on the " << real_clips << " real validation clips (cut as the contents): the bundled"
          " classifier names their style " << real_accuracy << " of the time, the posture-only classifier "
-      << real_posture_accuracy << ".\n";
+      << real_posture_accuracy << ", the judge of posture and speeds " << real_full_accuracy << ".\n";
   for (const EvaluationRow& r : rows) {
     const bool hip_replaced = r.method == "Replacing (style clip's h)";
     if (!(r.experiment == "Style 1.0" && r.method == kOurs) && !hip_replaced) continue;
     out << "\n" << r.experiment << ", " << r.method
-        << ", by target style: SA by the bundled classifier / by the posture classifier; what the posture"
+        << ", by target style: SA by the bundled classifier / by the posture classifier / by the judge of"
+           " posture and speeds (" << r.full_accuracy << " overall); what the posture"
            " classifier most often named instead; the joints' spread about their mean pose (cm), against"
            " the real clips of that style.\n\n| |";
     for (const auto& [style, counts] : r.by_style) out << " " << style << " |";
@@ -641,8 +657,8 @@ std::string EvaluationReport::markdown() const {
     for (size_t i = 0; i < r.by_style.size(); ++i) out << "---|";
     out << "\n| SA |";
     for (const auto& [style, counts] : r.by_style) {
-      if (learnt_styles.count(style)) out << " " << counts[1] << " / " << counts[2] << " |";
-      else out << " - / " << counts[2] << " |";
+      if (learnt_styles.count(style)) out << " " << counts[1] << " / " << counts[2] << " / " << counts[3] << " |";
+      else out << " - / " << counts[2] << " / " << counts[3] << " |";
     }
     out << "\n| posture classifier's other verdict |";
     for (const auto& [style, counts] : r.by_style) out << " " << most_common_other(r.posture_verdicts, style) << " |";

@@ -67,8 +67,10 @@ struct EvaluationRow {
   double xz_cm = 0, angle = 0, fmd = 0, style_accuracy = 0, contact_precision = 0, contact_recall = 0,
          foot_skating = 0;
   double posture_accuracy = 0;  // SA by the posture-only classifier (posture_classifier.h).
-  // Per target style: {outputs, SA by the bundled classifier, SA by the posture classifier}.
-  std::map<std::string, std::array<double, 3>> by_style;
+  double full_accuracy = 0;     // SA by the judge of posture and speeds (motion_statistics).
+  // Per target style: {outputs, SA by the bundled classifier, by the posture classifier, by the
+  // judge of posture and speeds}.
+  std::map<std::string, std::array<double, 4>> by_style;
   // Per target style: the posture classifier's verdicts, and the outputs' movement spread
   // (posture_spread_cm) summed, to tell a pose that did not change from a range that did not.
   std::map<std::string, std::map<std::string, int>> posture_verdicts;
@@ -91,7 +93,7 @@ struct EvaluationReport {
   std::vector<EvaluationRow> rows;
   double data_foot_skating = 0;  // Of the content clips themselves.
   // How often each judge names the style of the real validation clips (cut as the contents).
-  double real_accuracy = 0, real_posture_accuracy = 0;
+  double real_accuracy = 0, real_posture_accuracy = 0, real_full_accuracy = 0;
   std::map<std::string, double> real_spread_by_style;  // posture_spread_cm of the real clips.
   std::set<std::string> learnt_styles;  // The bundled classifier's labels: the styles it can name.
   int real_clips = 0;

@@ -15,10 +15,11 @@ double skating_of(const ClipAnalysis& a) {
   return foot_skating(foot_tracks_above_floor(foot_joints_from_poses(a.poses, a.body)));
 }
 
-void count(NamedStyleFigures* f, bool posture_right, bool classifier_right, const std::string& verdict,
-           const std::string& asked) {
+void count(NamedStyleFigures* f, bool posture_right, bool full_right, bool classifier_right,
+           const std::string& verdict, const std::string& asked) {
   f->outputs += 1;
   f->posture_accuracy += posture_right;
+  f->full_accuracy += full_right;
   f->classifier_accuracy += classifier_right;
   if (verdict != asked) ++f->other_verdicts[verdict];
 }
@@ -26,6 +27,7 @@ void count(NamedStyleFigures* f, bool posture_right, bool classifier_right, cons
 void average(NamedStyleFigures* f) {
   const double n = std::max(1L, f->outputs);
   f->posture_accuracy /= n;
+  f->full_accuracy /= n;
   f->classifier_accuracy /= n;
 }
 
@@ -44,6 +46,7 @@ std::string most_common(const std::map<std::string, int>& verdicts) {
 }  // namespace
 
 Result<NamedStyleReport> evaluate_named_styles(const Stylizer& stylizer, const PostureClassifier& judge,
+                                               const PostureClassifier& full_judge,
                                                const std::vector<std::string>& labels,
                                                const std::vector<NamedStyleContent>& contents, unsigned seed,
                                                int pairings, int batch) {
@@ -85,11 +88,13 @@ Result<NamedStyleReport> evaluate_named_styles(const Stylizer& stylizer, const P
       if (!output.ok()) return output.status();
       const int verdict = judge.classify(output.value()->analysis.features);
       const std::string said = verdict >= 0 ? labels[verdict] : "-";
+      const int full_verdict = full_judge.classify(output.value()->analysis.features);
+      const bool full_right = full_verdict >= 0 && labels[full_verdict] == asks[a].name;
       const bool classifier_right = stylizer.style_learnt(asks[a].name) &&
                                     stylizer.classify_style(*output.value()).predicted == asks[a].name;
       report.by_style[asks[a].name].learnt = stylizer.style_learnt(asks[a].name);
-      count(&report.by_style[asks[a].name], said == asks[a].name, classifier_right, said, asks[a].name);
-      count(&report.overall, said == asks[a].name, classifier_right, said, asks[a].name);
+      count(&report.by_style[asks[a].name], said == asks[a].name, full_right, classifier_right, said, asks[a].name);
+      count(&report.overall, said == asks[a].name, full_right, classifier_right, said, asks[a].name);
       auto written = analyse_clip(result.value().clip);
       if (!written.ok()) return written.status();
       auto original = analysed.find(asks[a].content->clip);
@@ -115,10 +120,11 @@ std::string named_style_markdown(const NamedStyleReport& report) {
   std::ostringstream out;
   out.precision(3);
   out << "\nNamed styles (GET /styles; style 1.0): each held-out content asked for the bundle's names in turn, "
-         "judged by the posture judge (and by the bundled classifier, for the styles it learnt); the content's "
+         "judged by the posture judge, by a judge of posture and speeds (the same statistics and each joint's "
+         "velocity's), and by the bundled classifier for the styles it learnt; the content's "
          "contacts in the output (P / R) and foot skating (Fv) of the outputs against the contents'.\n\n"
-         "| outputs | SA (posture) | SA (classifier, learnt styles) | Ct P | Ct R | Fv | Fv of the contents |\n"
-         "|---|---|---|---|---|---|---|\n";
+         "| outputs | SA (posture) | SA (posture and speeds) | SA (classifier, learnt styles) | Ct P | Ct R | Fv | "
+         "Fv of the contents |\n|---|---|---|---|---|---|---|---|\n";
   long learnt_outputs = 0;
   double learnt_right = 0;
   for (const auto& [name, f] : report.by_style) {
@@ -126,16 +132,17 @@ std::string named_style_markdown(const NamedStyleReport& report) {
     learnt_outputs += f.outputs;
     learnt_right += f.classifier_accuracy * f.outputs;
   }
-  out << "| " << report.outputs << " | " << report.overall.posture_accuracy << " | ";
+  out << "| " << report.outputs << " | " << report.overall.posture_accuracy << " | " << report.overall.full_accuracy
+      << " | ";
   if (learnt_outputs > 0) out << learnt_right / learnt_outputs; else out << "-";
   out << " | " << report.contacts.precision() << " | " << report.contacts.recall() << " | " << report.skating
       << " | " << report.content_skating << " |\n\nBy name (learnt: the networks were trained on it; else a "
-         "style by example, its clip fitted toward):\n\n| name | learnt | outputs | SA (posture) | SA (classifier) | "
-         "the posture judge's other verdict |\n|---|---|---|---|---|---|\n";
+         "style by example, its clip fitted toward):\n\n| name | learnt | outputs | SA (posture) | SA (posture and speeds) | "
+         "SA (classifier) | the posture judge's other verdict |\n|---|---|---|---|---|---|---|\n";
   for (const auto& [name, f] : report.by_style) {
     const bool learnt = f.learnt;
     out << "| " << name << " | " << (learnt ? "yes" : "no") << " | " << f.outputs << " | " << f.posture_accuracy
-        << " | ";
+        << " | " << f.full_accuracy << " | ";
     if (learnt) out << f.classifier_accuracy; else out << "-";
     out << " | " << most_common(f.other_verdicts) << " |\n";
   }

@@ -22,6 +22,7 @@ struct NamedStyleFigures {
   long outputs = 0;
   double posture_accuracy = 0;     // The posture judge names the style asked for.
   double classifier_accuracy = 0;  // The bundled classifier does (styles it learnt only).
+  double full_accuracy = 0;        // The judge of posture and speeds does.
   std::map<std::string, int> other_verdicts;  // The posture judge's other verdicts, counted.
 };
 
@@ -35,8 +36,10 @@ struct NamedStyleReport {
 
 // Each content asked for `pairings` of the bundle's names (other than its own style), taken in
 // turn from a shuffle by `seed` so that every name is asked about equally often; batched
-// `batch` requests at a time. `labels`: the posture judge's classes.
+// `batch` requests at a time. `labels`: the classes of both judges (`full_judge` reads posture
+// and speeds).
 Result<NamedStyleReport> evaluate_named_styles(const Stylizer& stylizer, const PostureClassifier& judge,
+                                               const PostureClassifier& full_judge,
                                                const std::vector<std::string>& labels,
                                                const std::vector<NamedStyleContent>& contents, unsigned seed,
                                                int pairings, int batch = 16);

@@ -43,6 +43,29 @@ std::vector<std::vector<float>> posture_statistics(const PoseFeatures& features)
   return out;
 }
 
+std::vector<std::vector<float>> motion_statistics(const PoseFeatures& features) {
+  std::vector<std::vector<float>> out = posture_statistics(features);
+  const int joints = features.dimension / kFeaturesPerJoint;
+  constexpr int kVelocity = 9;  // A joint's velocity after its position (3) and rotation (6).
+  for (size_t w = 0; w < out.size(); ++w) {
+    const int start = static_cast<int>(w) * kPostureWindowStride;
+    for (int j = 0; j < joints; ++j) {
+      for (int axis = 0; axis < 3; ++axis) {
+        double sum = 0, squares = 0;
+        for (int f = start; f < start + kPostureWindowFrames; ++f) {
+          const double v = features.frame(f)[j * kFeaturesPerJoint + kVelocity + axis];
+          sum += v;
+          squares += v * v;
+        }
+        const double mean = sum / kPostureWindowFrames;
+        out[w].push_back(static_cast<float>(mean));
+        out[w].push_back(static_cast<float>(std::sqrt(std::max(0.0, squares / kPostureWindowFrames - mean * mean))));
+      }
+    }
+  }
+  return out;
+}
+
 double posture_spread_cm(const PoseFeatures& features) {
   double sum = 0;
   long count = 0;
@@ -57,9 +80,11 @@ double posture_spread_cm(const PoseFeatures& features) {
 }
 
 PostureClassifier PostureClassifier::Train(const std::vector<std::vector<float>>& samples,
-                                           const std::vector<int>& labels, int classes) {
+                                           const std::vector<int>& labels, int classes,
+                                           JudgedStatistics statistics) {
   PostureClassifier c;
   c.classes_ = classes;
+  c.statistics_ = statistics;
   if (samples.empty()) return c;
   const int d = static_cast<int>(samples[0].size());
   const double n = static_cast<double>(samples.size());
@@ -133,8 +158,12 @@ std::vector<double> PostureClassifier::probabilities(const std::vector<float>& s
   return p;
 }
 
+std::vector<std::vector<float>> PostureClassifier::statistics(const PoseFeatures& features) const {
+  return statistics_ == JudgedStatistics::kPosture ? posture_statistics(features) : motion_statistics(features);
+}
+
 std::vector<double> PostureClassifier::standardised(const PoseFeatures& features) const {
-  const auto windows = posture_statistics(features);
+  const auto windows = statistics(features);
   if (windows.empty() || dimension_ == 0) return {};
   std::vector<double> mean(dimension_, 0.0);
   for (const auto& w : windows) {
@@ -144,7 +173,7 @@ std::vector<double> PostureClassifier::standardised(const PoseFeatures& features
 }
 
 int PostureClassifier::classify(const PoseFeatures& features) const {
-  const auto windows = posture_statistics(features);
+  const auto windows = statistics(features);
   if (windows.empty() || classes_ == 0) return -1;
   std::vector<double> mean(classes_, 0.0);
   for (const auto& w : windows) {

@@ -18,6 +18,14 @@ constexpr int kPostureWindowStride = 30;
 // Empty when the clip is shorter than a window.
 std::vector<std::vector<float>> posture_statistics(const PoseFeatures& features);
 
+// posture_statistics followed, per joint, by the mean and standard deviation of each axis of its
+// velocity (cm per frame in the body's facing frame; the root's is the body's travel): what a
+// judge that counts speeds as well as posture reads, as a full-feature judge does.
+std::vector<std::vector<float>> motion_statistics(const PoseFeatures& features);
+
+// Which statistics a judge reads.
+enum class JudgedStatistics { kPosture, kPostureAndSpeeds };
+
 // How far the joints range about their mean pose: the standard deviations of
 // posture_statistics averaged over joints, axes and windows (cm); 0 for a clip shorter than a
 // window.
@@ -27,8 +35,12 @@ class PostureClassifier {
  public:
   // Multinomial logistic regression on standardised statistics, trained by full-batch
   // gradient descent with a small L2 penalty; deterministic. labels[i] in [0, classes).
+  // `samples` are the `statistics` of training windows.
   static PostureClassifier Train(const std::vector<std::vector<float>>& samples, const std::vector<int>& labels,
-                                 int classes);
+                                 int classes, JudgedStatistics statistics = JudgedStatistics::kPosture);
+
+  // The statistics this judge reads, one vector per window of `features`.
+  std::vector<std::vector<float>> statistics(const PoseFeatures& features) const;
 
   // The class with the highest mean probability over the clip's windows; -1 if the clip is
   // shorter than a window.
@@ -41,6 +53,7 @@ class PostureClassifier {
  private:
   std::vector<double> probabilities(const std::vector<float>& sample) const;
 
+  JudgedStatistics statistics_ = JudgedStatistics::kPosture;
   int classes_ = 0, dimension_ = 0;
   std::vector<double> mean_, scale_;  // Standardisation of the inputs.
   std::vector<double> weights_;       // classes x (dimension + 1), the bias last.

@@ -73,5 +73,48 @@ TEST(PostureClassifier, TellsPosturesApartOnClipsItDidNotSee) {
   EXPECT_EQ(judge.classify(standing_at(85, 30, &rng)), -1);  // Shorter than a window.
 }
 
+// Two "styles" of one posture whose joints move at different speeds: the posture judge cannot
+// tell them apart, the judge of posture and speeds can (motion_statistics).
+TEST(PostureClassifier, AJudgeOfSpeedsTellsApartWhatThePostureJudgeCannot) {
+  std::mt19937 rng(4);
+  std::normal_distribution<float> noise(0.f, 1.f);
+  const auto moving_at = [&](float speed, int frames) {
+    PoseFeatures f = standing_at(88, frames, &rng);
+    for (int t = 0; t < frames; ++t) {
+      for (int j = 0; j < kJoints; ++j) {
+        float* v = f.values.data() + static_cast<size_t>(t) * f.dimension + j * kFeaturesPerJoint;
+        for (int axis = 9; axis < 12; ++axis) v[axis] = speed * (t % 2 ? 1.f : -1.f) + 0.5f * noise(rng);
+      }
+    }
+    return f;
+  };
+  ASSERT_EQ(motion_statistics(moving_at(1, 60))[0].size(), static_cast<size_t>(kJoints * 12));
+  std::vector<std::vector<float>> posture_samples, full_samples;
+  std::vector<int> labels;
+  const float speeds[2] = {1, 4};  // Limbs swinging 1 and 4 cm a frame.
+  for (int clip = 0; clip < 20; ++clip) {
+    for (int style = 0; style < 2; ++style) {
+      const PoseFeatures f = moving_at(speeds[style], 90);
+      for (auto& w : posture_statistics(f)) {
+        posture_samples.push_back(w);
+        labels.push_back(style);
+      }
+      for (auto& w : motion_statistics(f)) full_samples.push_back(w);
+    }
+  }
+  const PostureClassifier posture = PostureClassifier::Train(posture_samples, labels, 2);
+  const PostureClassifier full = PostureClassifier::Train(full_samples, labels, 2, JudgedStatistics::kPostureAndSpeeds);
+  int posture_right = 0, full_right = 0;
+  for (int clip = 0; clip < 10; ++clip) {
+    for (int style = 0; style < 2; ++style) {
+      const PoseFeatures f = moving_at(speeds[style], 90);
+      posture_right += posture.classify(f) == style;
+      full_right += full.classify(f) == style;
+    }
+  }
+  EXPECT_EQ(full_right, 20);
+  EXPECT_LE(posture_right, 15);  // About chance (10 of 20).
+}
+
 }  // namespace
 }  // namespace motionstyle
