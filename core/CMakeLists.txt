@@ -93,6 +93,7 @@ add_library(motionstyle_stylize
   stylize/prepared_motion.cpp
   stylize/quality_report.cpp
   stylize/reconstruct.cpp
+  stylize/resampled_legs.cpp
   stylize/style_code_file.cpp
   stylize/stylizer.cpp
   stylize/stylizer_impl.cpp

@@ -73,6 +73,7 @@ add_executable(motionstyle_stylize_tests
   core/stylize/other_rigs_test.cpp
   core/stylize/path_correction_test.cpp
   core/stylize/posture_refinement_test.cpp
+  core/stylize/resampled_legs_test.cpp
   core/stylize/style_code_file_test.cpp
   core/stylize/style_mix_test.cpp
   core/stylize/transfer_test.cpp

@@ -185,4 +185,13 @@ Quat slerp(const Quat& a, const Quat& b, double t) {
           wa * a.z + wb * end.z};
 }
 
+Quat rotation_between(const Vec3& from, const Vec3& to) {
+  const double lengths = length(from) * length(to);
+  if (lengths < 1e-9) return Quat::Identity();
+  const Vec3 axis = cross(from, to);
+  const double sine = length(axis) / lengths, cosine = dot(from, to) / lengths;
+  if (sine < 1e-9) return Quat::Identity();
+  return Quat::FromAxisAngle(axis * (1.0 / length(axis)), std::atan2(sine, cosine));
+}
+
 }  // namespace motionstyle

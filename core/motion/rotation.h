@@ -38,6 +38,10 @@ std::array<double, 3> euler_from_quat(const Quat& q, RotationOrder order,
 // Spherical linear interpolation along the shortest arc; t in [0, 1].
 Quat slerp(const Quat& a, const Quat& b, double t);
 
+// The shortest rotation taking the direction of `from` to that of `to` (none for a zero vector or
+// parallel ones; the antiparallel case, which a limb's bend does not give, is left unturned).
+Quat rotation_between(const Vec3& from, const Vec3& to);
+
 // The rotation about y by `yaw` radians.
 inline Quat yaw_rotation(double yaw) { return Quat::FromAxisAngle({0, 1, 0}, yaw); }
 

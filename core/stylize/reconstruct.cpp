@@ -8,6 +8,7 @@
 #include "core/motion/resample.h"
 #include "core/motion/rotation.h"
 #include "core/stylize/foot_lock.h"
+#include "core/stylize/resampled_legs.h"
 
 namespace motionstyle {
 namespace {
@@ -27,16 +28,6 @@ std::vector<int> feature_slots(const Skeleton& skeleton, const JointNameMap& nam
 // velocity rather than the decoded position alone: the velocities are smoother, the positions
 // do not drift.
 constexpr double kVelocityTrust = 0.6;
-
-// The shortest rotation taking the direction of `from` to that of `to`.
-Quat rotation_between(const Vec3& from, const Vec3& to) {
-  const double lengths = length(from) * length(to);
-  if (lengths < 1e-9) return Quat::Identity();
-  const Vec3 axis = cross(from, to);
-  const double sine = length(axis) / lengths, cosine = dot(from, to) / lengths;
-  if (sine < 1e-9) return Quat::Identity();  // Parallel; the antiparallel case does not arise for legs.
-  return Quat::FromAxisAngle(axis * (1.0 / length(axis)), std::atan2(sine, cosine));
-}
 
 // World positions (model cm) of the feature joints, frames x joints: the decoded local
 // positions placed on the integrated root, filtered toward the decoded velocities.
@@ -332,7 +323,9 @@ Clip reconstruct_clip(const ClipAnalysis& input, const GeneratedMotion& motion, 
   for (int f = 0; f < frames; ++f) pose_frame(f, drop[f]);
   Clip out = encode_poses(input.clip.skeleton, poses, input.clip.frames > 0 ? input.clip.frame(0) : nullptr);
   if (input.source_frame_time == out.frame_time) return out;
+  const Clip model_rate = out;
   out = resample(out, input.source_frame_time);
+  keep_ankle_paths_between_frames(model_rate, input.body, &out);
   // Resampling there and back can lose the last frame or two: hold the last pose, so the
   // result has the input's length exactly.
   const size_t stride = out.stride();
