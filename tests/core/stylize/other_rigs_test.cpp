@@ -131,11 +131,13 @@ TEST(OtherRigs, ARealCmuWalkKeepsItsContactsFloorAndPath) {
     EXPECT_EQ(out.frames, cmu.clip.frames);
     EXPECT_DOUBLE_EQ(out.frame_time, cmu.clip.frame_time);
     const ClipAnalysis in = analyse_clip(cmu.clip, cmu.names).value(), answer = analyse_clip(out, cmu.names).value();
-    const ContactChangeCounts counts = count_contact_changes(answer.contacts, in.contacts);
-    // Measured 0.91-0.92 / 0.81-0.82: the misses are the input's one-frame flickers (a foot
-    // at the detector's speed threshold), which the written feet do not repeat.
-    EXPECT_GE(counts.precision(), 0.88);
-    EXPECT_GE(counts.recall(), 0.78);
+    // Matched within 0.1 s, as `motionstyle metrics` matches them (12 frames at 120 fps).
+    const ContactChangeCounts counts =
+        count_contact_changes(answer.contacts, in.contacts, contact_change_tolerance(cmu.clip.frame_time));
+    // Measured 0.94-1.00 / 0.86-0.95: the misses are the input's flickers of a frame or three (a
+    // foot at the detector's speed threshold), which the written feet do not repeat.
+    EXPECT_GE(counts.precision(), 0.9);
+    EXPECT_GE(counts.recall(), 0.82);
     EXPECT_NEAR(feet_floor(answer), feet_floor(in), 1.0);
     EXPECT_LT(trajectory_error(answer.root, in.root).xz_cm, 0.06 * path_length(in.root));
     // The trunk stands as the input's does (it lay ~100 degrees over before the rest pose was
@@ -183,7 +185,9 @@ TEST(OtherRigs, ABlenderMetarigWalkKeepsItsContactsFloorAndPath) {
     EXPECT_DOUBLE_EQ(out.frame_time, rig.clip.frame_time);
     EXPECT_EQ(out.skeleton->joint_count(), rig.clip.skeleton->joint_count());
     const ClipAnalysis in = analyse_clip(rig.clip, rig.names).value(), answer = analyse_clip(out, rig.names).value();
-    const ContactChangeCounts counts = count_contact_changes(answer.contacts, in.contacts);
+    // Matched within 0.1 s, as `motionstyle metrics` matches them.
+    const ContactChangeCounts counts =
+        count_contact_changes(answer.contacts, in.contacts, contact_change_tolerance(rig.clip.frame_time));
     std::printf("%s: contacts P/R %.2f/%.2f, floor %.2f cm, path %.1f%% of %.0f cm\n", kind, counts.precision(),
                 counts.recall(), feet_floor(answer) - feet_floor(in),
                 100 * trajectory_error(answer.root, in.root).xz_cm / path_length(in.root), path_length(in.root));
