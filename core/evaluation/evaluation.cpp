@@ -264,6 +264,9 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   std::vector<EvalClip> validation, left_out_clips;
   std::vector<std::vector<float>> posture_samples, full_samples;
   std::vector<int> posture_labels;
+  // Per capture set (the clip name's prefix): its training windows and styles, for SetJudge.
+  std::map<std::string, std::pair<std::vector<std::vector<float>>, std::vector<std::string>>> by_set;
+  std::map<std::string, std::vector<std::string>> set_window_styles;
   // The posture judge tells apart the classifier's styles and every other style of the data
   // (the bundle's styles by example among them), which the bundled classifier cannot name.
   std::vector<std::string> labels = stylizer.style_labels();
@@ -299,6 +302,11 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
         posture_labels.push_back(static_cast<int>(label - labels.begin()));
       }
       for (auto& w : motion_statistics(analysis.value().features)) full_samples.push_back(std::move(w));
+      const std::string set = entry.name.substr(0, entry.name.find('_'));
+      for (auto& w : posture_statistics(analysis.value().features)) {
+        by_set[set].first.push_back(std::move(w));
+        set_window_styles[set].push_back(entry.style);
+      }
     }
   }
   const PostureClassifier posture =
@@ -307,6 +315,20 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   // the answer's at default factors, so what it adds to the posture judge is how fast the limbs move.
   const PostureClassifier full = PostureClassifier::Train(full_samples, posture_labels, static_cast<int>(labels.size()),
                                                           JudgedStatistics::kPostureAndSpeeds);
+  std::vector<SetJudge> set_judges;
+  if (by_set.size() > 1) {  // One set alone: its judge is the posture judge.
+    for (auto& [set, windows] : by_set) {
+      std::vector<std::string> set_labels = set_window_styles[set];
+      std::sort(set_labels.begin(), set_labels.end());
+      set_labels.erase(std::unique(set_labels.begin(), set_labels.end()), set_labels.end());
+      std::vector<int> indices;
+      for (const std::string& style : set_window_styles[set]) {
+        indices.push_back(static_cast<int>(std::lower_bound(set_labels.begin(), set_labels.end(), style) - set_labels.begin()));
+      }
+      const int classes = static_cast<int>(set_labels.size());
+      set_judges.push_back({set, std::move(set_labels), PostureClassifier::Train(windows.first, indices, classes)});
+    }
+  }
   if (validation.size() < 2) return Status::Error("fewer than two validation clips of the required length");
 
   // Pairs: each validation clip as content, styled by the next one (in a shuffled order) of
@@ -340,7 +362,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
     for (const EvalClip& c : validation) {
       if (named_with(c, options.content_prefix)) contents.push_back({&c.clip, c.style});
     }
-    auto named = evaluate_named_styles(stylizer, posture, full, labels, contents, options.seed, options.pairings,
+    auto named = evaluate_named_styles(stylizer, posture, full, set_judges, labels, contents, options.seed, options.pairings,
                                        options.requests_per_batch);
     if (!named.ok()) return named.status();
     report.named = std::move(named).value();

@@ -24,7 +24,20 @@ void count(NamedStyleFigures* f, bool posture_right, bool full_right, bool class
   if (verdict != asked) ++f->other_verdicts[verdict];
 }
 
+// Scores an output asked for `asked` by the judge of the set that has that style, if any.
+void count_by_set(NamedStyleFigures* f, const std::vector<SetJudge>& judges, const PoseFeatures& output,
+                  const std::string& asked) {
+  for (const SetJudge& s : judges) {
+    const auto label = std::find(s.labels.begin(), s.labels.end(), asked);
+    if (label == s.labels.end()) continue;
+    f->set_outputs += 1;
+    f->set_accuracy += s.judge.classify(output) == static_cast<int>(label - s.labels.begin());
+    return;
+  }
+}
+
 void average(NamedStyleFigures* f) {
+  f->set_accuracy /= std::max(1L, f->set_outputs);
   const double n = std::max(1L, f->outputs);
   f->posture_accuracy /= n;
   f->full_accuracy /= n;
@@ -46,7 +59,7 @@ std::string most_common(const std::map<std::string, int>& verdicts) {
 }  // namespace
 
 Result<NamedStyleReport> evaluate_named_styles(const Stylizer& stylizer, const PostureClassifier& judge,
-                                               const PostureClassifier& full_judge,
+                                               const PostureClassifier& full_judge, const std::vector<SetJudge>& set_judges,
                                                const std::vector<std::string>& labels,
                                                const std::vector<NamedStyleContent>& contents, unsigned seed,
                                                int pairings, int batch) {
@@ -95,6 +108,8 @@ Result<NamedStyleReport> evaluate_named_styles(const Stylizer& stylizer, const P
       report.by_style[asks[a].name].learnt = stylizer.style_learnt(asks[a].name);
       count(&report.by_style[asks[a].name], said == asks[a].name, full_right, classifier_right, said, asks[a].name);
       count(&report.overall, said == asks[a].name, full_right, classifier_right, said, asks[a].name);
+      count_by_set(&report.by_style[asks[a].name], set_judges, output.value()->analysis.features, asks[a].name);
+      count_by_set(&report.overall, set_judges, output.value()->analysis.features, asks[a].name);
       auto written = analyse_clip(result.value().clip);
       if (!written.ok()) return written.status();
       auto original = analysed.find(asks[a].content->clip);
@@ -121,10 +136,11 @@ std::string named_style_markdown(const NamedStyleReport& report) {
   out.precision(3);
   out << "\nNamed styles (GET /styles; style 1.0): each held-out content asked for the bundle's names in turn, "
          "judged by the posture judge, by a judge of posture and speeds (the same statistics and each joint's "
-         "velocity's), and by the bundled classifier for the styles it learnt; the content's "
+         "velocity's), by a posture judge of the name's own capture set alone (its styles only, as a judge "
+         "written for that set reads them), and by the bundled classifier for the styles it learnt; the content's "
          "contacts in the output (P / R) and foot skating (Fv) of the outputs against the contents'.\n\n"
-         "| outputs | SA (posture) | SA (posture and speeds) | SA (classifier, learnt styles) | Ct P | Ct R | Fv | "
-         "Fv of the contents |\n|---|---|---|---|---|---|---|---|\n";
+         "| outputs | SA (posture) | SA (posture and speeds) | SA (posture, own set's judge) | SA (classifier, learnt "
+         "styles) | Ct P | Ct R | Fv | Fv of the contents |\n|---|---|---|---|---|---|---|---|---|\n";
   long learnt_outputs = 0;
   double learnt_right = 0;
   for (const auto& [name, f] : report.by_style) {
@@ -133,16 +149,19 @@ std::string named_style_markdown(const NamedStyleReport& report) {
     learnt_right += f.classifier_accuracy * f.outputs;
   }
   out << "| " << report.outputs << " | " << report.overall.posture_accuracy << " | " << report.overall.full_accuracy
-      << " | ";
+      << " | " << report.overall.set_accuracy << " | ";
   if (learnt_outputs > 0) out << learnt_right / learnt_outputs; else out << "-";
   out << " | " << report.contacts.precision() << " | " << report.contacts.recall() << " | " << report.skating
       << " | " << report.content_skating << " |\n\nBy name (learnt: the networks were trained on it; else a "
          "style by example, its clip fitted toward):\n\n| name | learnt | outputs | SA (posture) | SA (posture and speeds) | "
-         "SA (classifier) | the posture judge's other verdict |\n|---|---|---|---|---|---|---|\n";
+         "SA (posture, own set's judge) | SA (classifier) | the posture judge's other verdict |\n"
+         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& [name, f] : report.by_style) {
     const bool learnt = f.learnt;
     out << "| " << name << " | " << (learnt ? "yes" : "no") << " | " << f.outputs << " | " << f.posture_accuracy
         << " | " << f.full_accuracy << " | ";
+    if (f.set_outputs > 0) out << f.set_accuracy; else out << "-";
+    out << " | ";
     if (learnt) out << f.classifier_accuracy; else out << "-";
     out << " | " << most_common(f.other_verdicts) << " |\n";
   }

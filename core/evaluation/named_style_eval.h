@@ -12,6 +12,15 @@
 
 namespace motionstyle {
 
+// A posture judge of one capture set's styles alone (dataset 1's 13, dataset 2's 7), as a judge
+// written for that set reads answers: a name is judged among its own set's styles, so that old is
+// not confused with dataset 2's elderly.
+struct SetJudge {
+  std::string set;                  // "dataset-1", ...
+  std::vector<std::string> labels;  // Its classes.
+  PostureClassifier judge;
+};
+
 struct NamedStyleContent {
   const Clip* clip;
   std::string style;  // Its own style: never asked of it.
@@ -23,6 +32,8 @@ struct NamedStyleFigures {
   double posture_accuracy = 0;     // The posture judge names the style asked for.
   double classifier_accuracy = 0;  // The bundled classifier does (styles it learnt only).
   double full_accuracy = 0;        // The judge of posture and speeds does.
+  double set_accuracy = 0;         // The posture judge of the name's own set does (SetJudge).
+  long set_outputs = 0;            // ...of the outputs whose name a set judge knows.
   std::map<std::string, int> other_verdicts;  // The posture judge's other verdicts, counted.
 };
 
@@ -39,7 +50,7 @@ struct NamedStyleReport {
 // `batch` requests at a time. `labels`: the classes of both judges (`full_judge` reads posture
 // and speeds).
 Result<NamedStyleReport> evaluate_named_styles(const Stylizer& stylizer, const PostureClassifier& judge,
-                                               const PostureClassifier& full_judge,
+                                               const PostureClassifier& full_judge, const std::vector<SetJudge>& set_judges,
                                                const std::vector<std::string>& labels,
                                                const std::vector<NamedStyleContent>& contents, unsigned seed,
                                                int pairings, int batch = 16);
