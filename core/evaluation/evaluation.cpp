@@ -264,8 +264,8 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   std::vector<EvalClip> validation, left_out_clips;
   std::vector<std::vector<float>> posture_samples, full_samples;
   std::vector<int> posture_labels;
-  // Per capture set (the clip name's prefix): its training windows and styles, for SetJudge.
-  std::map<std::string, std::pair<std::vector<std::vector<float>>, std::vector<std::string>>> by_set;
+  // Per capture set (the clip name's prefix): its training windows and their styles, for SetJudge.
+  std::map<std::string, std::vector<std::vector<float>>> set_windows;
   std::map<std::string, std::vector<std::string>> set_window_styles;
   // The posture judge tells apart the classifier's styles and every other style of the data
   // (the bundle's styles by example among them), which the bundled classifier cannot name.
@@ -297,16 +297,14 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
       add_joint_velocities(analysis.value().features.values.data(), analysis.value().features.frames, &it->second);
       const auto label = std::find(labels.begin(), labels.end(), entry.style);
       if (label == labels.end()) continue;
+      const std::string set = entry.name.substr(0, entry.name.find('_'));
       for (auto& w : posture_statistics(analysis.value().features)) {
+        set_windows[set].push_back(w);
+        set_window_styles[set].push_back(entry.style);
         posture_samples.push_back(std::move(w));
         posture_labels.push_back(static_cast<int>(label - labels.begin()));
       }
       for (auto& w : motion_statistics(analysis.value().features)) full_samples.push_back(std::move(w));
-      const std::string set = entry.name.substr(0, entry.name.find('_'));
-      for (auto& w : posture_statistics(analysis.value().features)) {
-        by_set[set].first.push_back(std::move(w));
-        set_window_styles[set].push_back(entry.style);
-      }
     }
   }
   const PostureClassifier posture =
@@ -316,8 +314,8 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
   const PostureClassifier full = PostureClassifier::Train(full_samples, posture_labels, static_cast<int>(labels.size()),
                                                           JudgedStatistics::kPostureAndSpeeds);
   std::vector<SetJudge> set_judges;
-  if (by_set.size() > 1) {  // One set alone: its judge is the posture judge.
-    for (auto& [set, windows] : by_set) {
+  if (set_windows.size() > 1) {  // One set alone: its judge is the posture judge.
+    for (const auto& [set, windows] : set_windows) {
       std::vector<std::string> set_labels = set_window_styles[set];
       std::sort(set_labels.begin(), set_labels.end());
       set_labels.erase(std::unique(set_labels.begin(), set_labels.end()), set_labels.end());
@@ -326,7 +324,7 @@ Result<EvaluationReport> evaluate(const Stylizer& stylizer, const DatasetIndex& 
         indices.push_back(static_cast<int>(std::lower_bound(set_labels.begin(), set_labels.end(), style) - set_labels.begin()));
       }
       const int classes = static_cast<int>(set_labels.size());
-      set_judges.push_back({set, std::move(set_labels), PostureClassifier::Train(windows.first, indices, classes)});
+      set_judges.push_back({set, std::move(set_labels), PostureClassifier::Train(windows, indices, classes)});
     }
   }
   if (validation.size() < 2) return Status::Error("fewer than two validation clips of the required length");

@@ -17,6 +17,19 @@ void softmax(std::vector<double>* logits) {
   for (double& v : *logits) v /= sum;
 }
 
+// The mean and standard deviation of feature `channel` over the window of frames from `start`.
+std::pair<float, float> window_mean_and_spread(const PoseFeatures& features, int start, int channel) {
+  double sum = 0, squares = 0;
+  for (int f = start; f < start + kPostureWindowFrames; ++f) {
+    const double v = features.frame(f)[channel];
+    sum += v;
+    squares += v * v;
+  }
+  const double mean = sum / kPostureWindowFrames;
+  return {static_cast<float>(mean),
+          static_cast<float>(std::sqrt(std::max(0.0, squares / kPostureWindowFrames - mean * mean)))};
+}
+
 }  // namespace
 
 std::vector<std::vector<float>> posture_statistics(const PoseFeatures& features) {
@@ -26,16 +39,9 @@ std::vector<std::vector<float>> posture_statistics(const PoseFeatures& features)
     std::vector<float> statistics(static_cast<size_t>(joints) * 6);
     for (int j = 0; j < joints; ++j) {
       for (int axis = 0; axis < 3; ++axis) {
-        double sum = 0, squares = 0;
-        for (int f = start; f < start + kPostureWindowFrames; ++f) {
-          const double v = features.frame(f)[j * kFeaturesPerJoint + axis];
-          sum += v;
-          squares += v * v;
-        }
-        const double mean = sum / kPostureWindowFrames;
-        statistics[j * 6 + axis] = static_cast<float>(mean);
-        statistics[j * 6 + 3 + axis] =
-            static_cast<float>(std::sqrt(std::max(0.0, squares / kPostureWindowFrames - mean * mean)));
+        const auto [mean, spread] = window_mean_and_spread(features, start, j * kFeaturesPerJoint + axis);
+        statistics[j * 6 + axis] = mean;
+        statistics[j * 6 + 3 + axis] = spread;
       }
     }
     out.push_back(std::move(statistics));
@@ -51,15 +57,9 @@ std::vector<std::vector<float>> motion_statistics(const PoseFeatures& features) 
     const int start = static_cast<int>(w) * kPostureWindowStride;
     for (int j = 0; j < joints; ++j) {
       for (int axis = 0; axis < 3; ++axis) {
-        double sum = 0, squares = 0;
-        for (int f = start; f < start + kPostureWindowFrames; ++f) {
-          const double v = features.frame(f)[j * kFeaturesPerJoint + kVelocity + axis];
-          sum += v;
-          squares += v * v;
-        }
-        const double mean = sum / kPostureWindowFrames;
-        out[w].push_back(static_cast<float>(mean));
-        out[w].push_back(static_cast<float>(std::sqrt(std::max(0.0, squares / kPostureWindowFrames - mean * mean))));
+        const auto [mean, spread] = window_mean_and_spread(features, start, j * kFeaturesPerJoint + kVelocity + axis);
+        out[w].push_back(mean);
+        out[w].push_back(spread);
       }
     }
   }
