@@ -27,9 +27,10 @@ struct BvhLimits {
 Result<Clip> parse_bvh(std::string_view text, const BvhLimits& limits = {});
 Result<Clip> read_bvh_file(const std::string& path, const BvhLimits& limits = {});
 
-// BVH text reproducing the clip's hierarchy, offsets, channel layout and order.
-std::string format_bvh(const Clip& clip);
+// BVH text reproducing the clip's hierarchy, offsets, channel layout and order; channel values
+// with `decimals` decimals (6: within 5e-7 of the clip's).
+std::string format_bvh(const Clip& clip, int decimals = 6);
 // Writes to `path` through a temporary file and a rename, so a reader never sees half a file.
-Status write_bvh_file(const std::string& path, const Clip& clip);
+Status write_bvh_file(const std::string& path, const Clip& clip, int decimals = 6);
 
 }  // namespace motionstyle

@@ -15,11 +15,12 @@ void append_offset(std::string& out, const Vec3& v) {
   out += buffer;
 }
 
-void append_value(std::string& out, double v) {
+void append_value(std::string& out, double v, int decimals) {
   char buffer[64];
-  // Six decimals: channel values come back within 5e-7 of what was written. Huge magnitudes
-  // (which the reader refuses anyway) would not fit fixed notation, so they go out in full.
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, 6);
+  // Fixed decimals: with six, channel values come back within 5e-7 of what was written. Huge
+  // magnitudes (which the reader refuses anyway) would not fit fixed notation, so they go out
+  // in full.
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
   if (result.ec != std::errc()) {
     result = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 17);
   }
@@ -28,7 +29,7 @@ void append_value(std::string& out, double v) {
 
 }  // namespace
 
-std::string format_bvh(const Clip& clip) {
+std::string format_bvh(const Clip& clip, int decimals) {
   const Skeleton& skeleton = *clip.skeleton;
   std::string out = "HIERARCHY\n";
   std::function<void(int, int)> write_joint = [&](int j, int depth) {
@@ -64,13 +65,15 @@ std::string format_bvh(const Clip& clip) {
     const double* row = clip.frame(f);
     for (int c = 0; c < clip.stride(); ++c) {
       if (c) out += ' ';
-      append_value(out, row[c]);
+      append_value(out, row[c], decimals);
     }
     out += '\n';
   }
   return out;
 }
 
-Status write_bvh_file(const std::string& path, const Clip& clip) { return write_file_atomically(path, format_bvh(clip)); }
+Status write_bvh_file(const std::string& path, const Clip& clip, int decimals) {
+  return write_file_atomically(path, format_bvh(clip, decimals));
+}
 
 }  // namespace motionstyle
