@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -161,6 +162,9 @@ Result<DatasetIndex> index_dataset(const std::string& paths) {
   std::vector<std::string> sources;
   std::stringstream stream(paths);
   for (std::string source; std::getline(stream, source, ',');) {
+    // The shell expands a ~ only at the list's start: `~/d2,~/d1` would leave the second.
+    const char* home = std::getenv("HOME");
+    if (source.rfind("~/", 0) == 0 && home) source = home + source.substr(1);
     if (!source.empty()) sources.push_back(source);
   }
   if (sources.empty()) return Status::Error("no data source given");

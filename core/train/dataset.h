@@ -36,7 +36,7 @@ Result<DatasetIndex> index_manifest(const std::string& csv_path);
 // Either of the above: a .csv file is a manifest, a folder is the Bandai-Namco layout. Several
 // sources, comma-separated, make one index; a style name that an earlier source has too is
 // labelled NAME-TAG in the later one (TAG "d1" for dataset 1's clips, else the manifest's file
-// name), so that each capture set's styles stay its own.
+// name), so that each capture set's styles stay its own. A source starting `~/` is under $HOME.
 Result<DatasetIndex> index_dataset(const std::string& paths);
 
 // `index` less every clip of the styles named (as the index labels them: "sad", "active-d1"):

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -72,6 +73,21 @@ TEST(DatasetIndex, SeveralSourcesKeepEachSetsStylesApart) {
   auto twice = index_dataset(make_layout() + "," + make_layout());
   ASSERT_FALSE(twice.ok());
   EXPECT_NE(twice.message().find("is in two sources"), std::string::npos);
+}
+
+TEST(DatasetIndex, EverySourceOfAListMayStartUnderHome) {
+  // `--data ~/d2,~/d1`: the shell expands the first ~ alone.
+  const std::string first = make_layout();
+  const std::string second = make_second_layout({{"dataset-2_walk_normal_001", "dataset-1_walk_angry_001"}});
+  const std::string home = testing::scratch_dir();
+  const char* was = std::getenv("HOME");
+  const std::string saved = was ? was : "";
+  setenv("HOME", home.c_str(), 1);
+  auto index = index_dataset("~/" + fs::relative(first, home).string() + ",~/" + fs::relative(second, home).string());
+  if (was) setenv("HOME", saved.c_str(), 1);
+  else unsetenv("HOME");
+  ASSERT_TRUE(index.ok()) << index.message();
+  EXPECT_EQ(index.value().clips.size(), testing::sample_names().size() + 1);
 }
 
 TEST(DatasetIndex, LeavesStylesOutByName) {
