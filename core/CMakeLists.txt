@@ -68,6 +68,7 @@ add_library(motionstyle_core
   train/slow_part.cpp
   train/stride_speed_loss.cpp
   train/style_code_fit.cpp
+  train/style_takes.cpp
   train/trainer.cpp
   train/training_set.cpp
   train/transfer_trainer.cpp

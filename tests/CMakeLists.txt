@@ -51,6 +51,7 @@ add_executable(motionstyle_nn_tests
   core/train/slow_part_test.cpp
   core/train/stride_speed_loss_test.cpp
   core/train/style_code_fit_test.cpp
+  core/train/style_takes_test.cpp
   core/train/training_test.cpp
   core/train/transfer_training_test.cpp
 )

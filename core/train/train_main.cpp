@@ -1,6 +1,7 @@
 // motionstyle-train: builds the training set's feature cache (and, with the models, trains).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/motion/bvh.h"
 #include "core/train/feature_cache.h"
 #include "core/nn/checkpoint.h"
 #include "core/nn/model_bundle.h"
@@ -18,6 +20,7 @@
 #include "core/nn/threads.h"
 #include "core/train/manifold_probe.h"
 #include "core/train/style_code_fit.h"
+#include "core/train/style_takes.h"
 #include "core/train/model_report.h"
 #include "core/train/model_trainers.h"
 #include "core/train/transfer_trainer.h"
@@ -112,7 +115,13 @@ const char* kUsage =
     "    networks frozen) so that the network performs the cache's training contents as each\n"
     "    style's real takes do; writes OUT/NAME.code.json, which the engine reads beside the\n"
     "    style clip OUT/NAME.bvh. The cache may hold more data than the models were trained on:\n"
-    "    it is normalised by the models' statistics.\n";
+    "    it is normalised by the models' statistics.\n"
+    "  style_takes --data DIRS --styles A,B --out DIR [--seconds F] [--min-seconds F] [--decimals N]:\n"
+    "    each style's training-split takes, one per content, cut to their middle F seconds\n"
+    "    (default 3; shorter than --min-seconds, default 1.5, left out) with N decimals (default\n"
+    "    2), as OUT/STYLE/CONTENT.bvh: the takes of a style by example that\n"
+    "    the engine fits each answer toward (the one of the content's motion); the take already\n"
+    "    bundled as OUT/STYLE.bvh (same frames) is left out.\n";
 
 int run_cache(const std::vector<std::string>& args) {
   std::string data, out;
@@ -424,6 +433,60 @@ int run_style_code(const std::vector<std::string>& args) {
   return loaded != 0 ? loaded : status;
 }
 
+int run_style_takes(const std::vector<std::string>& args) {
+  std::string data, out;
+  std::vector<std::string> styles;
+  StyleTakeOptions options;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const bool has_value = i + 1 < args.size();
+    if (args[i] == "--data" && has_value) data = args[++i];
+    else if (args[i] == "--out" && has_value) out = args[++i];
+    else if (args[i] == "--seconds" && has_value) options.seconds = std::stod(args[++i]);
+    else if (args[i] == "--decimals" && has_value) options.decimals = std::stoi(args[++i]);
+    else if (args[i] == "--min-seconds" && has_value) options.min_seconds = std::stod(args[++i]);
+    else if (args[i] == "--styles" && has_value) {
+      std::stringstream list(args[++i]);
+      for (std::string name; std::getline(list, name, ',');) styles.push_back(name);
+    } else {
+      std::cerr << "motionstyle-train style_takes: unexpected argument '" << args[i] << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (data.empty() || out.empty() || styles.empty()) {
+    std::cerr << "motionstyle-train style_takes: --data, --styles and --out are required\n" << kUsage;
+    return 2;
+  }
+  auto index = index_dataset(data);
+  if (!index.ok()) {
+    std::cerr << "motionstyle-train style_takes: " << index.message() << "\n";
+    return 1;
+  }
+  // The clip bundled as OUT/STYLE.bvh: the index's clip of the same frame count and first frame.
+  std::vector<std::string> bundled;
+  for (const std::string& style : styles) {
+    auto clip = read_bvh_file(out + "/" + style + ".bvh");
+    if (!clip.ok()) continue;
+    for (const ClipEntry& entry : index.value().clips) {
+      if (entry.style != style) continue;
+      auto other = read_bvh_file(entry.path);
+      if (other.ok() && other.value().frames == clip.value().frames &&
+          std::equal(other.value().values.begin(), other.value().values.begin() + other.value().stride(),
+                     clip.value().values.begin(), [](double a, double b) { return std::fabs(a - b) < 1e-4; })) {
+        bundled.push_back(entry.name);
+      }
+    }
+  }
+  auto written = write_style_takes(index.value(), styles, bundled, out, options);
+  if (!written.ok()) {
+    std::cerr << "motionstyle-train style_takes: " << written.message() << "\n";
+    return 1;
+  }
+  for (const WrittenTake& take : written.value()) {
+    std::printf("%s <- %s (%d frames)\n", take.path.c_str(), take.clip.c_str(), take.frames);
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace motionstyle
 
@@ -434,6 +497,7 @@ int main(int argc, char** argv) {
   if (command == "report") return motionstyle::run_report(args);
   if (command == "probe") return motionstyle::run_probe(args);
   if (command == "style_code") return motionstyle::run_style_code(args);
+  if (command == "style_takes") return motionstyle::run_style_takes(args);
   if (command == "contact_net" || command == "style_classifier" || command == "manifold" ||
       command == "transfer_net") {
     return motionstyle::run_model(command, args);
