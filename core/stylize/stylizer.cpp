@@ -96,16 +96,57 @@ Status unknown_style(const Stylizer::Impl& impl, const std::string& name, const 
 // normalised over the mix (a plain clip or name is one entry of weight 1).
 struct ResolvedStyle {
   const NamedStyle* named = nullptr;
+  const StyleTake* take = nullptr;  // The named style's take answered from (nearest_take).
   std::shared_ptr<const PreparedMotion> clip;  // Set when `named` is null.
   double weight = 1.0;
-  const PreparedMotion& motion() const { return named ? *named->motion : *clip; }
+  const PreparedMotion& motion() const { return named ? *take->motion : *clip; }
 };
 
+// The mean hip velocity of `motion` in its facing frame, cm per frame at 30 fps: x sideways,
+// z forwards.
+Vec3 mean_hip_velocity(const PreparedMotion& motion) {
+  Vec3 mean;
+  for (const Vec3& v : motion.analysis.hip.velocity) mean = mean + v;
+  return mean * (1.0 / std::max<size_t>(1, motion.analysis.hip.velocity.size()));
+}
+
+// How unlike two motions' travel is: the difference of their mean hip velocities over their
+// mean speed (plus 1 cm per frame, so that two motions in place are alike): 0 for the same
+// travel, about 1 between a walk and a run, more between a walk and a side-step.
+double travel_difference(const Vec3& a, const Vec3& b) {
+  const Vec3 d = a - b;
+  return std::sqrt(d.x * d.x + d.z * d.z) /
+         (1.0 + 0.5 * (std::sqrt(a.x * a.x + a.z * a.z) + std::sqrt(b.x * b.x + b.z * b.z)));
+}
+
+// The take of `style` whose motion is most like `content`'s, so that a bow is fitted toward
+// the style's bow and a run toward its run: the same travel (its mean hip velocity: a walk, a
+// side-step, a run, standing), then the largest mean pull of the joints (style_pull, the
+// measure by which the fit is gated: arms waving as the content's do). The first take where
+// there is one, or no content.
+const StyleTake& nearest_take(const Stylizer::Impl& impl, const NamedStyle& style, const PreparedMotion* content) {
+  if (style.takes.size() == 1 || !content) return style.clip();
+  const torch::Tensor posture = impl.posture_of(*content);
+  const Vec3 travel = mean_hip_velocity(*content);
+  const StyleTake* best = &style.clip();
+  double best_score = -1e9;
+  for (const StyleTake& take : style.takes) {
+    const double pull = style_pull(posture, take.posture, impl.posture_units, impl.options.refinement).mean().item<double>();
+    const double score = pull - travel_difference(travel, mean_hip_velocity(*take.motion));
+    if (score > best_score) {
+      best_score = score;
+      best = &take;
+    }
+  }
+  return *best;
+}
+
 // The entries of the target `source` at `field` ("style", "target"): clips prepared, names
-// looked up, a mix's weights checked and normalised. Errors name the field (`field`,
-// `field`.name, `field`.mix[i], `field`.mix[i].name, `field`.mix[i].weight).
+// looked up (each answered from its take nearest `content`'s motion), a mix's weights checked
+// and normalised. Errors name the field (`field`, `field`.name, `field`.mix[i],
+// `field`.mix[i].name, `field`.mix[i].weight).
 Result<std::vector<ResolvedStyle>> resolve_style(const Stylizer::Impl& impl, const StyleSource& source,
-                                                 const std::string& field) {
+                                                 const std::string& field, const PreparedMotion* content) {
   const auto resolve = [&](const std::optional<MotionInput>& clip, const std::string& name, const std::string& at,
                            ResolvedStyle* out) {
     if (clip) {
@@ -117,6 +158,7 @@ Result<std::vector<ResolvedStyle>> resolve_style(const Stylizer::Impl& impl, con
     auto it = impl.styles.find(name);
     if (it == impl.styles.end()) return unknown_style(impl, name, at + ".name");
     out->named = &it->second;
+    out->take = &nearest_take(impl, it->second, content);
     return Status::Ok();
   };
   std::vector<ResolvedStyle> out(1);
@@ -165,9 +207,7 @@ torch::Tensor target_style_code(const std::vector<ResolvedStyle>& styles, const 
 constexpr double kBackwardSpeed = 0.5;
 
 bool walks_backward(const PreparedMotion& motion) {
-  Vec3 mean;
-  for (const Vec3& v : motion.analysis.hip.velocity) mean = mean + v;
-  mean = mean * (1.0 / std::max<size_t>(1, motion.analysis.hip.velocity.size()));
+  const Vec3 mean = mean_hip_velocity(motion);
   return mean.z < -kBackwardSpeed && -mean.z > std::fabs(mean.x);
 }
 
@@ -178,6 +218,32 @@ Status check_hip_source(const PreparedMotion& motion, const PreparedMotion& hip_
                              std::to_string(motion.frames()) + " frames at 30 fps)");
   }
   return Status::Ok();
+}
+
+// One file of a bundled style: `style` indexes the style clips (NAME.bvh).
+struct TakeFile {
+  size_t style;
+  std::filesystem::path path;
+};
+
+// Every take of every style clip in `files`: NAME.bvh first, then, for a style by example (not
+// `learnt`), NAME/*.bvh in name order. A learnt style is answered from its clip alone: the
+// networks read it.
+template <typename Learnt>
+std::vector<TakeFile> take_files(const std::vector<std::filesystem::path>& files, const Learnt& learnt) {
+  std::vector<TakeFile> takes;
+  for (size_t i = 0; i < files.size(); ++i) {
+    takes.push_back({i, files[i]});
+    if (learnt(i)) continue;
+    std::vector<std::filesystem::path> more;
+    std::error_code error;  // No folder: no more takes.
+    for (const auto& entry : std::filesystem::directory_iterator(files[i].parent_path() / files[i].stem(), error)) {
+      if (entry.path().extension() == ".bvh") more.push_back(entry.path());
+    }
+    std::sort(more.begin(), more.end());
+    for (auto& path : more) takes.push_back({i, std::move(path)});
+  }
+  return takes;
 }
 
 }  // namespace
@@ -218,13 +284,18 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
   }
   if (files.empty()) return Status::Error(style_dir.string() + " holds no style clips (*.bvh)");
   std::sort(files.begin(), files.end());
+  const auto& labels = impl->bundle->styles();
+  const auto learnt = [&](size_t style) {
+    return std::count(labels.begin(), labels.end(), files[style].stem().string()) > 0;
+  };
+  const std::vector<TakeFile> takes = take_files(files, learnt);
   // Read, prepared and encoded two at a time: a server's start-up waits on this.
-  std::vector<std::optional<Clip>> clips(files.size());
-  std::vector<std::optional<NamedStyle>> styles(files.size());
-  std::vector<Status> errors(files.size(), Status::Ok());
-  run_on_two_threads(files.size(), [&](size_t i) {
-    auto clip = read_bvh_file(files[i].string());
-    if (!clip.ok()) errors[i] = Status::Error(files[i].string() + ": " + clip.message());
+  std::vector<std::optional<Clip>> clips(takes.size());
+  std::vector<std::optional<StyleTake>> prepared(takes.size());
+  std::vector<Status> errors(takes.size(), Status::Ok());
+  run_on_two_threads(takes.size(), [&](size_t i) {
+    auto clip = read_bvh_file(takes[i].path.string());
+    if (!clip.ok()) errors[i] = Status::Error(takes[i].path.string() + ": " + clip.message());
     else clips[i] = std::move(clip).value();
   });
   for (const Status& error : errors) {
@@ -232,41 +303,45 @@ Result<std::shared_ptr<const Stylizer>> Stylizer::Load(const std::string& model_
   }
   // The model skeleton is the first style label's clip (the first file where none is named so):
   // the same whichever other styles' clips are added.
-  const auto& labels = impl->bundle->styles();
   size_t reference = 0;
-  for (size_t i = 0; i < files.size(); ++i) {
-    if (!labels.empty() && files[i].stem().string() == labels.front()) reference = i;
+  for (size_t i = 0; i < takes.size(); ++i) {
+    if (!labels.empty() && takes[i].path == files[takes[i].style] && files[takes[i].style].stem().string() == labels.front()) {
+      reference = i;
+    }
   }
+  const std::string reference_path = takes[reference].path.string();
   auto proportions = rig_proportions(*clips[reference]->skeleton);
-  if (!proportions.ok()) return Status::Error(files[reference].string() + ": " + proportions.message());
+  if (!proportions.ok()) return Status::Error(reference_path + ": " + proportions.message());
   impl->scaling.proportions = std::make_shared<const RigProportions>(std::move(proportions).value());
   auto rest_pose = model_rest_pose(*clips[reference]);
-  if (!rest_pose.ok()) return Status::Error(files[reference].string() + ": " + rest_pose.message());
+  if (!rest_pose.ok()) return Status::Error(reference_path + ": " + rest_pose.message());
   impl->scaling.rest_pose = std::make_shared<const ModelRestPose>(std::move(rest_pose).value());
-  run_on_two_threads(files.size(), [&](size_t i) {
+  run_on_two_threads(takes.size(), [&](size_t i) {
     torch::InferenceMode inference;
+    const std::string path = takes[i].path.string();
     try {
       auto motion = impl->prepare({*clips[i], {}});
-      if (!motion.ok()) errors[i] = Status::Error(files[i].string() + ": " + motion.message());
-      else styles[i] = NamedStyle{motion.value(), impl->encode({motion.value().get()})[0],
-                                  std::count(labels.begin(), labels.end(), files[i].stem().string()) > 0};
-      if (styles[i]) {
-        // A style by example may come with a fitted code (style_code_file.h): every window's.
-        torch::Tensor& style_codes = styles[i]->codes.style;
-        auto code = read_style_code(files[i].string(), style_codes.size(1));
-        if (!code.ok()) errors[i] = code.status();
-        else if (code.value()) {
-          style_codes = torch::tensor(*code.value()).unsqueeze(0).expand_as(style_codes).contiguous();
-        }
+      if (!motion.ok()) {
+        errors[i] = Status::Error(path + ": " + motion.message());
+        return;
       }
+      StyleTake take{motion.value(), impl->encode({motion.value().get()})[0], impl->posture_of(*motion.value())};
+      // A style by example may come with a fitted code (style_code_file.h), every take's window's.
+      auto code = read_style_code(files[takes[i].style].string(), take.codes.style.size(1));
+      if (!code.ok()) errors[i] = code.status();
+      else if (code.value()) take.codes.style = torch::tensor(*code.value()).unsqueeze(0).expand_as(take.codes.style).contiguous();
+      prepared[i] = std::move(take);
     } catch (const std::exception& e) {  // Not to escape the other thread; libtorch's first line.
       const std::string what = e.what();
-      errors[i] = Status::Error(files[i].string() + ": " + what.substr(0, what.find('\n')));
+      errors[i] = Status::Error(path + ": " + what.substr(0, what.find('\n')));
     }
   });
-  for (size_t i = 0; i < files.size(); ++i) {
+  for (size_t i = 0; i < takes.size(); ++i) {
     if (!errors[i].ok()) return errors[i];
-    impl->styles.emplace(files[i].stem().string(), std::move(*styles[i]));
+    const std::string name = files[takes[i].style].stem().string();
+    NamedStyle& style = impl->styles[name];
+    style.learnt = learnt(takes[i].style);
+    style.takes.push_back(std::move(*prepared[i]));
   }
   impl->posture_units = impl->style_posture_units();
   return std::shared_ptr<const Stylizer>(new Stylizer(std::move(impl)));
@@ -279,7 +354,7 @@ std::vector<std::string> Stylizer::style_names() const {
 }
 double Stylizer::style_seconds(const std::string& name) const {
   auto it = impl_->styles.find(name);
-  return it == impl_->styles.end() ? 0.0 : it->second.motion->frames() * kModelFrameTime;
+  return it == impl_->styles.end() ? 0.0 : it->second.clip().motion->frames() * kModelFrameTime;
 }
 bool Stylizer::style_learnt(const std::string& name) const {
   auto it = impl_->styles.find(name);
@@ -562,7 +637,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
       if (!take({time_reversed(r.content.clip), r.content.names}, "content", &p.content)) continue;
       p.reversed = true;
     }
-    auto style = resolve_style(*impl_, r.style, "style");
+    auto style = resolve_style(*impl_, r.style, "style", p.content.get());
     if (!style.ok()) {
       results[i] = style.status();
       continue;
@@ -600,7 +675,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
   std::vector<const std::vector<ResolvedStyle>*> job_styles;
   std::vector<size_t> refined;
   const CodesOf codes_of = [&](const ResolvedStyle& s) -> const WindowCodes& {
-    return s.named ? s.named->codes : codes[index.at(s.clip.get())];
+    return s.named ? s.take->codes : codes[index.at(s.clip.get())];
   };
   for (size_t i : runnable) {
     const Prepared& p = prepared[i];
@@ -642,7 +717,7 @@ Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateReque
   torch::InferenceMode inference;
   auto content = impl_->prepare(request.content);
   if (!content.ok()) return content.status().about("content");
-  auto target = resolve_style(*impl_, request.target, "target");
+  auto target = resolve_style(*impl_, request.target, "target", content.value().get());
   if (!target.ok()) return target.status();
   // The content's windows and those of the target's clips, encoded together.
   std::vector<const PreparedMotion*> motions{content.value().get()};
@@ -655,7 +730,7 @@ Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateReque
   }
   const std::vector<WindowCodes> codes = impl_->encode(motions);
   const CodesOf codes_of = [&](const ResolvedStyle& s) -> const WindowCodes& {
-    return s.named ? s.named->codes : codes[index.at(s.clip.get())];
+    return s.named ? s.take->codes : codes[index.at(s.clip.get())];
   };
   const ResolvedStyle& lead = leading_style(target.value());
   const WindowCodes& target_codes = codes_of(lead);

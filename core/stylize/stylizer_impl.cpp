@@ -152,10 +152,10 @@ torch::Tensor Stylizer::Impl::style_posture_units() const {
   std::vector<torch::Tensor> windows;
   // The learnt styles' alone, so that adding styles by example changes no other answer.
   for (const auto& [name, style] : styles) {
-    if (style.learnt) windows.push_back(posture->statistics(feature_windows(*style.motion)));
+    if (style.learnt) windows.push_back(posture->statistics(feature_windows(*style.clip().motion)));
   }
   if (windows.empty()) {
-    for (const auto& [name, style] : styles) windows.push_back(posture->statistics(feature_windows(*style.motion)));
+    for (const auto& [name, style] : styles) windows.push_back(posture->statistics(feature_windows(*style.clip().motion)));
   }
   return torch::cat(windows, 0).std(0, /*unbiased=*/false).clamp_min(0.5);
 }

@@ -23,12 +23,24 @@ struct WindowCodes {
   torch::Tensor mean_style() const { return style.mean(0); }
 };
 
-struct NamedStyle {
+// One recording of a bundled style: the clip prepared, its windows' codes and its posture
+// statistics (Impl::posture_of).
+struct StyleTake {
   std::shared_ptr<const PreparedMotion> motion;
   WindowCodes codes;
+  torch::Tensor posture;  // [2, J, 3]
+};
+
+struct NamedStyle {
+  // takes[0] is the style's clip (NAME.bvh): its length, contact timing and trajectory. A style
+  // by example may hold more takes of other motions (NAME/*.bvh): each answer is fitted toward
+  // the take of the content's motion (nearest_take), since a walk's posture says little of how
+  // the style bows.
+  std::vector<StyleTake> takes;
   // Whether the networks learnt this style (one of the bundle's labels), or it is named by its
-  // clip alone: an example, fitted toward as a style clip is (posture_refinement.h).
+  // clips alone: an example, fitted toward as a style clip is (posture_refinement.h).
   bool learnt = true;
+  const StyleTake& clip() const { return takes.front(); }
 };
 
 struct Stylizer::Impl {

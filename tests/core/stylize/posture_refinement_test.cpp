@@ -2,7 +2,10 @@
 // toward its style clip, on the bundled models and real clips.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "core/evaluation/posture_classifier.h"
+#include "core/motion/bvh.h"
 #include "core/motion/clip.h"
 #include "stylizer_test_support.h"
 
@@ -125,22 +128,70 @@ TransferRequest by_name(const char* content, const char* style) {
   return {sample_input(content), {std::nullopt, style}, std::nullopt, std::nullopt, {}, 1.0};
 }
 
-TEST(PostureRefinement, ANamedStyleByExampleComesNearerItsClipThanTheNetworksReadingOfIt) {
-  // The bundle's "angry" is dataset 1's angry walk, the sample: a style the networks never
-  // learnt, with a style code fitted to dataset 1's angry takes (models/default/styles/).
+TEST(PostureRefinement, ANamedStyleByExampleComesNearerItsTakeThanTheNetworksReadingOfIt) {
+  // The bundle's "angry" is dataset 1's angry walk, the sample, and its other takes
+  // (models/default/styles/angry/): a style the networks never learnt, with a style code fitted
+  // to dataset 1's angry takes. This walk's travel and ranges are nearest those of the angry
+  // walk to the left (nearest_take), which it is fitted toward.
   ASSERT_FALSE(refining_stylizer().style_learnt("angry"));
   auto clip_read = bundled_stylizer().transfer(by_clip(kWalk, kAngryWalk));  // The code read off the clip.
   auto code_fitted = bundled_stylizer().transfer(by_name(kWalk, "angry"));   // The fitted code, no fit.
   auto named = refining_stylizer().transfer(by_name(kWalk, "angry"));        // As the server answers.
-  ASSERT_TRUE(clip_read.ok() && code_fitted.ok() && named.ok());
-  const Clip style = load_sample(kAngryWalk);
-  const double read = posture_distance(clip_read.value().clip, style);
-  const double fitted = posture_distance(code_fitted.value().clip, style);
-  const double answered = posture_distance(named.value().clip, style);
-  std::printf("posture distance to the angry clip: %.2f cm read off the clip, %.2f with the fitted code, %.2f fitted "
-              "toward the clip too\n", read, fitted, answered);
+  auto take = read_bvh_file(source_path("models/default/styles/angry/walk-left.bvh"));
+  ASSERT_TRUE(clip_read.ok() && code_fitted.ok() && named.ok() && take.ok());
+  const double read = posture_distance(clip_read.value().clip, take.value());
+  const double fitted = posture_distance(code_fitted.value().clip, take.value());
+  const double answered = posture_distance(named.value().clip, take.value());
+  std::printf("posture distance to the angry walk to the left: %.2f cm read off the walk clip, %.2f with the fitted "
+              "code, %.2f fitted toward the take too\n", read, fitted, answered);
   EXPECT_LT(fitted, read);
-  EXPECT_LT(answered, fitted - 0.1);
+  EXPECT_LT(answered, fitted - 0.3);
+}
+
+// The bundle with its styles by example reduced to their walk (no NAME/ takes).
+const Stylizer& walk_only_stylizer() {
+  static const std::shared_ptr<const Stylizer> kStylizer = [] {
+    namespace fs = std::filesystem;
+    const fs::path bundle = source_path("models/default"), copy = fs::path(scratch_dir()) / "walk_only_models";
+    fs::create_directories(copy / "styles");
+    for (const auto& entry : fs::directory_iterator(bundle)) {
+      if (entry.path().extension() == ".ckpt") fs::copy_file(entry.path(), copy / entry.path().filename());
+    }
+    for (const auto& entry : fs::directory_iterator(bundle / "styles")) {
+      if (entry.is_regular_file()) fs::copy_file(entry.path(), copy / "styles" / entry.path().filename());
+    }
+    StylizerOptions options;
+    options.refinement.steps = 120;
+    auto s = Stylizer::Load(copy.string(), options);
+    if (!s.ok()) throw std::runtime_error(s.message());
+    return s.value();
+  }();
+  return *kStylizer;
+}
+
+TEST(PostureRefinement, ANamedStyleByExampleIsFittedTowardItsTakeOfTheContentsMotion) {
+  // A wave asked to be angry: fitted toward dataset 1's angry goodbye wave
+  // (models/default/styles/angry/bye.bvh), not left to the network as a walk's example leaves
+  // it (the fit is gated off between motions).
+  constexpr const char* kWave = "dataset-2_wave-both-hands_feminine_005";
+  auto take = read_bvh_file(source_path("models/default/styles/angry/bye.bvh"));
+  ASSERT_TRUE(take.ok()) << take.message();
+  auto with_takes = refining_stylizer().transfer(by_name(kWave, "angry"));
+  auto walk_only = walk_only_stylizer().transfer(by_name(kWave, "angry"));
+  ASSERT_TRUE(with_takes.ok() && walk_only.ok()) << with_takes.message() << walk_only.message();
+  const double before = posture_distance(load_sample(kWave), take.value());
+  const double closed_takes = 1 - posture_distance(with_takes.value().clip, take.value()) / before;
+  const double closed_walk = 1 - posture_distance(walk_only.value().clip, take.value()) / before;
+  std::printf("posture distance to the angry wave %.2f cm; closed: %.2f with the walk alone, %.2f with the wave's take\n",
+              before, closed_walk, closed_takes);
+  // 0.37 against 0.32: the fit's target is what the style does to the take, not the take's own
+  // performance of another wave.
+  EXPECT_GT(closed_takes, closed_walk + 0.03);
+  // And the content's contacts are kept, as for any answer at default factors.
+  const ContactChangeCounts counts =
+      count_contact_changes(analysed(with_takes.value().clip).contacts, analysed(load_sample(kWave)).contacts);
+  EXPECT_GE(counts.precision(), 0.9);
+  EXPECT_GE(counts.recall(), 0.9);
 }
 
 TEST(PostureRefinement, ALearntNamedStyleIsTheNetworksAlone) {
