@@ -513,7 +513,7 @@ namespace {
 const char* kStylesUsage =
     "usage: motionstyle styles [--json]\n"
     "  Lists the named styles (GET /styles): each name, its clip's length, and whether the networks\n"
-    "  learnt it or it is a style by example (its bundled clip fitted toward: slower). --json: the\n"
+    "  learnt it or it is a style by example (its bundled takes fitted toward: slower). --json: the\n"
     "  server's answer as it is.\n";
 }  // namespace
 
