@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
     else if (a == "--refine-offset-units" && has_value) engine.refinement.content_offset_units = std::stod(argv[++i]);
     else if (a == "--refine-leg-hold" && has_value) engine.refinement.leg_hold = std::stod(argv[++i]);
     else if (a == "--refine-latent-weight" && has_value) engine.refinement.latent_weight = std::stod(argv[++i]);
+    else if (a == "--refine-take-margin" && has_value) engine.refinement.take_margin = std::stod(argv[++i]);
     else if (a == "--refine-content-scale" && has_value) engine.refinement.content_ratio_scale = std::stod(argv[++i]);
     else if (a == "--no-contact-editing") options.contact_editing = false;
     else if (a == "--examples-only") options.examples_only = true;

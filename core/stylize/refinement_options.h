@@ -38,6 +38,12 @@ struct RefinementOptions {
   // pairs fell from 0.93 to 0.80; with it, to 0.90.
   double other_motion_pull = 0.5, same_motion_pull = 0.7;
   double latent_weight = 0.0;  // Keeps the latent near its start: weight on mean squared change.
+  // A named style by example is fitted toward its take nearest the content's motion and toward
+  // the others whose nearness (nearest_takes) is within this of it, weighted by how near: one
+  // take per motion is its performer's manner as much as the style's. Dataset 1's thirteen names
+  // on 191 held-out contents, by a judge of their own set: 0.49 at 0 (the nearest alone), 0.53
+  // at 0.4, 0.48 at 0.8, 0.44 at 1.6 (docs/EVALUATION.md, fifteenth session).
+  double take_margin = 0.4;
 };
 
 }  // namespace motionstyle

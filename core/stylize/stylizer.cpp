@@ -96,7 +96,9 @@ Status unknown_style(const Stylizer::Impl& impl, const std::string& name, const 
 // normalised over the mix (a plain clip or name is one entry of weight 1).
 struct ResolvedStyle {
   const NamedStyle* named = nullptr;
-  const StyleTake* take = nullptr;  // The named style's take answered from (nearest_take).
+  const StyleTake* take = nullptr;  // The named style's take nearest the content (nearest_takes).
+  // The named style's takes its answer is fitted toward, with weights summing to 1 (take first).
+  std::vector<std::pair<const StyleTake*, double>> fitted_takes;
   std::shared_ptr<const PreparedMotion> clip;  // Set when `named` is null.
   double weight = 1.0;
   const PreparedMotion& motion() const { return named ? *take->motion : *clip; }
@@ -119,26 +121,34 @@ double travel_difference(const Vec3& a, const Vec3& b) {
          (1.0 + 0.5 * (std::sqrt(a.x * a.x + a.z * a.z) + std::sqrt(b.x * b.x + b.z * b.z)));
 }
 
-// The take of `style` whose motion is most like `content`'s, so that a bow is fitted toward
+// The takes of `style` whose motion is most like `content`'s, so that a bow is fitted toward
 // the style's bow and a run toward its run: the same travel (its mean hip velocity: a walk, a
 // side-step, a run, standing), then the largest mean pull of the joints (style_pull, the
-// measure by which the fit is gated: arms waving as the content's do). The first take where
-// there is one, or no content.
-const StyleTake& nearest_take(const Stylizer::Impl& impl, const NamedStyle& style, const PreparedMotion* content) {
-  if (style.takes.size() == 1 || !content) return style.clip();
+// measure by which the fit is gated: arms waving as the content's do). The nearest first, then
+// those within `margin` of its score, weighted by how near (weights summing to 1); the first
+// take alone where there is one, or no content.
+std::vector<std::pair<const StyleTake*, double>> nearest_takes(const Stylizer::Impl& impl, const NamedStyle& style,
+                                                              const PreparedMotion* content, double margin) {
+  if (style.takes.size() == 1 || !content) return {{&style.clip(), 1.0}};
   const torch::Tensor posture = impl.posture_of(*content);
   const Vec3 travel = mean_hip_velocity(*content);
-  const StyleTake* best = &style.clip();
-  double best_score = -1e9;
+  std::vector<std::pair<const StyleTake*, double>> scored;
   for (const StyleTake& take : style.takes) {
     const double pull = style_pull(posture, take.posture, impl.posture_units, impl.options.refinement).mean().item<double>();
-    const double score = pull - travel_difference(travel, mean_hip_velocity(*take.motion));
-    if (score > best_score) {
-      best_score = score;
-      best = &take;
-    }
+    scored.push_back({&take, pull - travel_difference(travel, mean_hip_velocity(*take.motion))});
   }
-  return *best;
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  const double best = scored.front().second;
+  std::vector<std::pair<const StyleTake*, double>> out{{scored.front().first, 1.0}};
+  if (margin <= 0) return out;
+  out.front().second = margin;
+  double sum = margin;
+  for (size_t i = 1; i < scored.size() && scored[i].second > best - margin; ++i) {
+    out.push_back({scored[i].first, scored[i].second - best + margin});
+    sum += out.back().second;
+  }
+  for (auto& [take, weight] : out) weight /= sum;
+  return out;
 }
 
 // The entries of the target `source` at `field` ("style", "target"): clips prepared, names
@@ -158,7 +168,8 @@ Result<std::vector<ResolvedStyle>> resolve_style(const Stylizer::Impl& impl, con
     auto it = impl.styles.find(name);
     if (it == impl.styles.end()) return unknown_style(impl, name, at + ".name");
     out->named = &it->second;
-    out->take = &nearest_take(impl, it->second, content);
+    out->fitted_takes = nearest_takes(impl, it->second, content, impl.options.refinement.take_margin);
+    out->take = out->fitted_takes.front().first;
     return Status::Ok();
   };
   std::vector<ResolvedStyle> out(1);
@@ -448,6 +459,22 @@ bool refines(const Stylizer::Impl& impl, const std::vector<ResolvedStyle>& style
 }
 
 using CodesOf = std::function<const WindowCodes&(const ResolvedStyle&)>;
+
+// One clip a transfer's posture is fitted toward, weighted within its target.
+struct FitExample {
+  const PreparedMotion* motion;
+  const WindowCodes* codes;
+  double weight;
+};
+
+// What `entry` is fitted toward: a clip itself, or a named style's fitted takes.
+std::vector<FitExample> fit_examples(const ResolvedStyle& entry, const CodesOf& codes_of) {
+  if (!entry.named) return {{&entry.motion(), &codes_of(entry), entry.weight}};
+  std::vector<FitExample> out;
+  for (const auto& [take, weight] : entry.fitted_takes) out.push_back({take->motion.get(), &take->codes, weight * entry.weight});
+  return out;
+}
+
 std::vector<GeneratedMotion> run_transfer_jobs(const Stylizer::Impl& impl, const std::vector<TransferJob>& jobs,
                                                std::vector<torch::Tensor>* postures = nullptr);
 
@@ -468,7 +495,9 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
     if (job.content->plan.count() > limits::kMostRefinedWindows) continue;
     const torch::Tensor content = impl.posture_of(*job.content);
     torch::Tensor clip = torch::zeros_like(content);
-    for (const ResolvedStyle& entry : *styles[k]) clip.add_(impl.posture_of(entry.motion()), entry.weight);
+    for (const ResolvedStyle& entry : *styles[k]) {
+      for (const FitExample& e : fit_examples(entry, codes_of)) clip.add_(impl.posture_of(*e.motion), e.weight);
+    }
     job.fit_pull = style_pull(content, clip, impl.posture_units, options);
     job.fit_share = job.factors.style * same_motion(job.fit_pull, options);
     if (job.fit_share <= 0) continue;
@@ -483,9 +512,11 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
   for (size_t k : fitted) {
     const TransferJob& job = (*jobs)[k];
     for (const ResolvedStyle& entry : *styles[k]) {
-      if (!rendering_of.emplace(Rendering{&entry.motion(), job.content_codes}, restyling.size()).second) continue;
-      restyling.push_back({&entry.motion(), &codes_of(entry), job.content_codes->mean_style(), &codes_of(entry),
-                           nullptr, &codes_of(entry), &entry.motion(), nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
+      for (const FitExample& e : fit_examples(entry, codes_of)) {
+        if (!rendering_of.emplace(Rendering{e.motion, job.content_codes}, restyling.size()).second) continue;
+        restyling.push_back({e.motion, e.codes, job.content_codes->mean_style(), e.codes, nullptr, e.codes, e.motion,
+                             nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
+      }
     }
   }
   std::vector<torch::Tensor> restyled;
@@ -494,8 +525,10 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
     TransferJob& job = (*jobs)[fitted[i]];
     job.style_posture = content_postures[i].clone();
     for (const ResolvedStyle& entry : *styles[fitted[i]]) {
-      const torch::Tensor& rendered = restyled[rendering_of.at(Rendering{&entry.motion(), job.content_codes})];
-      job.style_posture.add_(impl.posture_of(entry.motion()) - rendered, entry.weight);
+      for (const FitExample& e : fit_examples(entry, codes_of)) {
+        const torch::Tensor& rendered = restyled[rendering_of.at(Rendering{e.motion, job.content_codes})];
+        job.style_posture.add_(impl.posture_of(*e.motion) - rendered, e.weight);
+      }
     }
   }
 }

@@ -32,9 +32,9 @@ struct StyleTake {
 };
 
 struct NamedStyle {
-  // takes[0] is the style's clip (NAME.bvh): its length, contact timing and trajectory. A style
+  // takes[0] is the style's clip (NAME.bvh), whose length GET /styles gives. A style
   // by example may hold more takes of other motions (NAME/*.bvh): each answer is fitted toward
-  // the take of the content's motion (nearest_take), since a walk's posture says little of how
+  // the takes of the content's motion (nearest_takes), since a walk's posture says little of how
   // the style bows.
   std::vector<StyleTake> takes;
   // Whether the networks learnt this style (one of the bundle's labels), or it is named by its

@@ -132,7 +132,7 @@ TEST(PostureRefinement, ANamedStyleByExampleComesNearerItsTakeThanTheNetworksRea
   // The bundle's "angry" is dataset 1's angry walk, the sample, and its other takes
   // (models/default/styles/angry/): a style the networks never learnt, with a style code fitted
   // to dataset 1's angry takes. This walk's travel and ranges are nearest those of the angry
-  // walk to the left (nearest_take), which it is fitted toward.
+  // walk to the left (nearest_takes), which it is fitted toward.
   ASSERT_FALSE(refining_stylizer().style_learnt("angry"));
   auto clip_read = bundled_stylizer().transfer(by_clip(kWalk, kAngryWalk));  // The code read off the clip.
   auto code_fitted = bundled_stylizer().transfer(by_name(kWalk, "angry"));   // The fitted code, no fit.
@@ -146,6 +146,25 @@ TEST(PostureRefinement, ANamedStyleByExampleComesNearerItsTakeThanTheNetworksRea
               "code, %.2f fitted toward the take too\n", read, fitted, answered);
   EXPECT_LT(fitted, read);
   EXPECT_LT(answered, fitted - 0.3);
+}
+
+TEST(PostureRefinement, ANamedStyleByExampleIsFittedTowardItsNearTakesTogether) {
+  // The walk's nearest angry take is the walk to the left; the angry walk is within the margin
+  // (RefinementOptions::take_margin) and is fitted toward too, at a smaller weight.
+  StylizerOptions options;
+  options.refinement.steps = 120;
+  options.refinement.take_margin = 0;
+  auto nearest_alone = Stylizer::Load(source_path("models/default"), options);
+  ASSERT_TRUE(nearest_alone.ok()) << nearest_alone.message();
+  auto alone = nearest_alone.value()->transfer(by_name(kWalk, "angry"));
+  auto together = refining_stylizer().transfer(by_name(kWalk, "angry"));
+  auto side_walk = read_bvh_file(source_path("models/default/styles/angry/walk-left.bvh"));
+  ASSERT_TRUE(alone.ok() && together.ok() && side_walk.ok());
+  const Clip walk = load_sample(kAngryWalk);
+  std::printf("to the angry walk / walk to the left: %.2f / %.2f cm the nearest alone, %.2f / %.2f together\n",
+              posture_distance(alone.value().clip, walk), posture_distance(alone.value().clip, side_walk.value()),
+              posture_distance(together.value().clip, walk), posture_distance(together.value().clip, side_walk.value()));
+  EXPECT_LT(posture_distance(together.value().clip, walk), posture_distance(alone.value().clip, walk) - 0.05);
 }
 
 // The bundle with its styles by example reduced to their walk (no NAME/ takes).
