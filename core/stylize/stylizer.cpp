@@ -114,7 +114,7 @@ Vec3 mean_hip_velocity(const PreparedMotion& motion) {
 
 // How unlike two motions' travel is: the difference of their mean hip velocities over their
 // mean speed (plus 1 cm per frame, so that two motions in place are alike): 0 for the same
-// travel, about 1 between a walk and a run, more between a walk and a side-step.
+// travel; from a held-out normal walk, 0.75 to dataset 1's angry run and 1.25 to its bow.
 double travel_difference(const Vec3& a, const Vec3& b) {
   const Vec3 d = a - b;
   return std::sqrt(d.x * d.x + d.z * d.z) /
