@@ -96,12 +96,13 @@ Status unknown_style(const Stylizer::Impl& impl, const std::string& name, const 
 // normalised over the mix (a plain clip or name is one entry of weight 1).
 struct ResolvedStyle {
   const NamedStyle* named = nullptr;
-  const StyleTake* take = nullptr;  // The named style's take nearest the content (nearest_takes).
-  // The named style's takes its answer is fitted toward, with weights summing to 1 (take first).
+  // The named style's takes its answer is fitted toward, with weights summing to 1, the nearest
+  // the content first (nearest_takes): that one gives the codes, timing and path.
   std::vector<std::pair<const StyleTake*, double>> fitted_takes;
   std::shared_ptr<const PreparedMotion> clip;  // Set when `named` is null.
   double weight = 1.0;
-  const PreparedMotion& motion() const { return named ? *take->motion : *clip; }
+  const StyleTake& nearest_take() const { return *fitted_takes.front().first; }
+  const PreparedMotion& motion() const { return named ? *nearest_take().motion : *clip; }
 };
 
 // The mean hip velocity of `motion` in its facing frame, cm per frame at 30 fps: x sideways,
@@ -169,7 +170,6 @@ Result<std::vector<ResolvedStyle>> resolve_style(const Stylizer::Impl& impl, con
     if (it == impl.styles.end()) return unknown_style(impl, name, at + ".name");
     out->named = &it->second;
     out->fitted_takes = nearest_takes(impl, it->second, content, impl.options.refinement.take_margin);
-    out->take = out->fitted_takes.front().first;
     return Status::Ok();
   };
   std::vector<ResolvedStyle> out(1);
@@ -460,18 +460,23 @@ bool refines(const Stylizer::Impl& impl, const std::vector<ResolvedStyle>& style
 
 using CodesOf = std::function<const WindowCodes&(const ResolvedStyle&)>;
 
-// One clip a transfer's posture is fitted toward, weighted within its target.
+// One clip a transfer's posture is fitted toward, weighted within its target, with its posture
+// statistics (Impl::posture_of).
 struct FitExample {
   const PreparedMotion* motion;
   const WindowCodes* codes;
+  torch::Tensor posture;
   double weight;
 };
 
-// What `entry` is fitted toward: a clip itself, or a named style's fitted takes.
-std::vector<FitExample> fit_examples(const ResolvedStyle& entry, const CodesOf& codes_of) {
-  if (!entry.named) return {{&entry.motion(), &codes_of(entry), entry.weight}};
+// What `entry` is fitted toward: a clip itself, or a named style's fitted takes (their postures
+// read once, at load).
+std::vector<FitExample> fit_examples(const Stylizer::Impl& impl, const ResolvedStyle& entry, const CodesOf& codes_of) {
+  if (!entry.named) return {{&entry.motion(), &codes_of(entry), impl.posture_of(entry.motion()), entry.weight}};
   std::vector<FitExample> out;
-  for (const auto& [take, weight] : entry.fitted_takes) out.push_back({take->motion.get(), &take->codes, weight * entry.weight});
+  for (const auto& [take, weight] : entry.fitted_takes) {
+    out.push_back({take->motion.get(), &take->codes, take->posture, weight * entry.weight});
+  }
   return out;
 }
 
@@ -496,7 +501,7 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
     const torch::Tensor content = impl.posture_of(*job.content);
     torch::Tensor clip = torch::zeros_like(content);
     for (const ResolvedStyle& entry : *styles[k]) {
-      for (const FitExample& e : fit_examples(entry, codes_of)) clip.add_(impl.posture_of(*e.motion), e.weight);
+      for (const FitExample& e : fit_examples(impl, entry, codes_of)) clip.add_(e.posture, e.weight);
     }
     job.fit_pull = style_pull(content, clip, impl.posture_units, options);
     job.fit_share = job.factors.style * same_motion(job.fit_pull, options);
@@ -512,7 +517,7 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
   for (size_t k : fitted) {
     const TransferJob& job = (*jobs)[k];
     for (const ResolvedStyle& entry : *styles[k]) {
-      for (const FitExample& e : fit_examples(entry, codes_of)) {
+      for (const FitExample& e : fit_examples(impl, entry, codes_of)) {
         if (!rendering_of.emplace(Rendering{e.motion, job.content_codes}, restyling.size()).second) continue;
         restyling.push_back({e.motion, e.codes, job.content_codes->mean_style(), e.codes, nullptr, e.codes, e.motion,
                              nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
@@ -525,9 +530,9 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
     TransferJob& job = (*jobs)[fitted[i]];
     job.style_posture = content_postures[i].clone();
     for (const ResolvedStyle& entry : *styles[fitted[i]]) {
-      for (const FitExample& e : fit_examples(entry, codes_of)) {
+      for (const FitExample& e : fit_examples(impl, entry, codes_of)) {
         const torch::Tensor& rendered = restyled[rendering_of.at(Rendering{e.motion, job.content_codes})];
-        job.style_posture.add_(impl.posture_of(*e.motion) - rendered, e.weight);
+        job.style_posture.add_(e.posture - rendered, e.weight);
       }
     }
   }
@@ -708,7 +713,7 @@ std::vector<Result<StylizedMotion>> Stylizer::transfer(const std::vector<Transfe
   std::vector<const std::vector<ResolvedStyle>*> job_styles;
   std::vector<size_t> refined;
   const CodesOf codes_of = [&](const ResolvedStyle& s) -> const WindowCodes& {
-    return s.named ? s.take->codes : codes[index.at(s.clip.get())];
+    return s.named ? s.nearest_take().codes : codes[index.at(s.clip.get())];
   };
   for (size_t i : runnable) {
     const Prepared& p = prepared[i];
@@ -763,7 +768,7 @@ Result<std::vector<StylizedMotion>> Stylizer::interpolate(const InterpolateReque
   }
   const std::vector<WindowCodes> codes = impl_->encode(motions);
   const CodesOf codes_of = [&](const ResolvedStyle& s) -> const WindowCodes& {
-    return s.named ? s.take->codes : codes[index.at(s.clip.get())];
+    return s.named ? s.nearest_take().codes : codes[index.at(s.clip.get())];
   };
   const ResolvedStyle& lead = leading_style(target.value());
   const WindowCodes& target_codes = codes_of(lead);
