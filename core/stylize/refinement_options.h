@@ -5,7 +5,7 @@
 namespace motionstyle {
 
 // The server's and the client's default steps: clips of a style the networks never learnt
-// close 0.41 of the posture distance to the clip (0.22 without), at about 0.6 s more per 3 s
+// close 0.42 of the posture distance to the clip (0.22 without), at about 0.6 s more per 3 s
 // clip on one core (docs/EVALUATION.md). The engine's own default is 0 (off).
 constexpr int kDefaultRefineSteps = 120;
 
@@ -28,8 +28,13 @@ struct RefinementOptions {
   bool fit_legs = true;
   // Weight of the legs' frame-by-frame motion about their mean pose held to the network's
   // answer, against the posture fit's 1 (both mean absolute differences, in units of how much
-  // each statistic varies between styles).
-  double leg_hold = 1.0;
+  // each statistic varies between styles). The foot lock pins the feet after the fit either
+  // way; held harder, the legs also hold back the trunk and arms that share their latent.
+  // Dataset 1's thirteen names by their own set's judge (191 answers): 0.53 at 1, 0.57 at 0.6,
+  // 0.61 at 0.3, 0.59 at 0.1; but at 0.3 a standing wave's legs wander as its arms are fitted,
+  // and a wave fitted toward angry's wave comes no nearer it than the network's answer (0.31
+  // of the distance closed against 0.32; 0.38 at 0.6). docs/EVALUATION.md, sixteenth session.
+  double leg_hold = 0.6;
   // The fit's strength by the joints' mean pull (same_motion): none at or below
   // other_motion_pull, full at or above same_motion_pull. Clips of one motion (walks by two
   // performers) gave a median of 0.88 on dataset 2, dataset-1 walks on dataset-2 walks 0.76
