@@ -469,13 +469,19 @@ struct FitExample {
   double weight;
 };
 
-// What `entry` is fitted toward: a clip itself, or a named style's fitted takes (their postures
-// read once, at load).
-std::vector<FitExample> fit_examples(const Stylizer::Impl& impl, const ResolvedStyle& entry, const CodesOf& codes_of) {
-  if (!entry.named) return {{&entry.motion(), &codes_of(entry), impl.posture_of(entry.motion()), entry.weight}};
+// What a job whose target is `entries` is fitted toward: each clip itself, and each named
+// style's fitted takes (their postures read once, at load).
+std::vector<FitExample> fit_examples(const Stylizer::Impl& impl, const std::vector<ResolvedStyle>& entries,
+                                     const CodesOf& codes_of) {
   std::vector<FitExample> out;
-  for (const auto& [take, weight] : entry.fitted_takes) {
-    out.push_back({take->motion.get(), &take->codes, take->posture, weight * entry.weight});
+  for (const ResolvedStyle& entry : entries) {
+    if (!entry.named) {
+      out.push_back({&entry.motion(), &codes_of(entry), impl.posture_of(entry.motion()), entry.weight});
+      continue;
+    }
+    for (const auto& [take, weight] : entry.fitted_takes) {
+      out.push_back({take->motion.get(), &take->codes, take->posture, weight * entry.weight});
+    }
   }
   return out;
 }
@@ -495,33 +501,32 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
   // Which jobs have something to fit, decided before the network renders any clip for them.
   std::vector<size_t> fitted;
   std::vector<torch::Tensor> content_postures;
+  std::vector<std::vector<FitExample>> examples;  // Per job of `fitted`.
   for (size_t k : refined) {
     TransferJob& job = (*jobs)[k];
     if (job.content->plan.count() > limits::kMostRefinedWindows) continue;
     const torch::Tensor content = impl.posture_of(*job.content);
+    std::vector<FitExample> toward = fit_examples(impl, *styles[k], codes_of);
     torch::Tensor clip = torch::zeros_like(content);
-    for (const ResolvedStyle& entry : *styles[k]) {
-      for (const FitExample& e : fit_examples(impl, entry, codes_of)) clip.add_(e.posture, e.weight);
-    }
+    for (const FitExample& e : toward) clip.add_(e.posture, e.weight);
     job.fit_pull = style_pull(content, clip, impl.posture_units, options);
     job.fit_share = job.factors.style * same_motion(job.fit_pull, options);
     if (job.fit_share <= 0) continue;
     fitted.push_back(k);
     content_postures.push_back(content);
+    examples.push_back(std::move(toward));
   }
   if (fitted.empty()) return;
   // Each clip rendered once per content (an interpolation's steps share both).
   using Rendering = std::pair<const PreparedMotion*, const WindowCodes*>;  // The clip, the content's codes.
   std::map<Rendering, size_t> rendering_of;
   std::vector<TransferJob> restyling;
-  for (size_t k : fitted) {
-    const TransferJob& job = (*jobs)[k];
-    for (const ResolvedStyle& entry : *styles[k]) {
-      for (const FitExample& e : fit_examples(impl, entry, codes_of)) {
-        if (!rendering_of.emplace(Rendering{e.motion, job.content_codes}, restyling.size()).second) continue;
-        restyling.push_back({e.motion, e.codes, job.content_codes->mean_style(), e.codes, nullptr, e.codes, e.motion,
-                             nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
-      }
+  for (size_t i = 0; i < fitted.size(); ++i) {
+    const TransferJob& job = (*jobs)[fitted[i]];
+    for (const FitExample& e : examples[i]) {
+      if (!rendering_of.emplace(Rendering{e.motion, job.content_codes}, restyling.size()).second) continue;
+      restyling.push_back({e.motion, e.codes, job.content_codes->mean_style(), e.codes, nullptr, e.codes, e.motion,
+                           nullptr, {1, 0, 0}, 1.0, {}, {}, 0});
     }
   }
   std::vector<torch::Tensor> restyled;
@@ -529,11 +534,9 @@ void set_posture_targets(const Stylizer::Impl& impl, const std::vector<size_t>& 
   for (size_t i = 0; i < fitted.size(); ++i) {
     TransferJob& job = (*jobs)[fitted[i]];
     job.style_posture = content_postures[i].clone();
-    for (const ResolvedStyle& entry : *styles[fitted[i]]) {
-      for (const FitExample& e : fit_examples(impl, entry, codes_of)) {
-        const torch::Tensor& rendered = restyled[rendering_of.at(Rendering{e.motion, job.content_codes})];
-        job.style_posture.add_(e.posture - rendered, e.weight);
-      }
+    for (const FitExample& e : examples[i]) {
+      const torch::Tensor& rendered = restyled[rendering_of.at(Rendering{e.motion, job.content_codes})];
+      job.style_posture.add_(e.posture - rendered, e.weight);
     }
   }
 }

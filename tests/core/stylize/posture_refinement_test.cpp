@@ -203,8 +203,8 @@ TEST(PostureRefinement, ANamedStyleByExampleIsFittedTowardItsTakeOfTheContentsMo
   const double closed_walk = 1 - posture_distance(walk_only.value().clip, take.value()) / before;
   std::printf("posture distance to the angry wave %.2f cm; closed: %.2f with the walk alone, %.2f with the wave's take\n",
               before, closed_walk, closed_takes);
-  // 0.37 against 0.32: the fit's target is what the style does to the take, not the take's own
-  // performance of another wave.
+  // 0.38 against 0.32 (0.31 with the legs held at 0.3, RefinementOptions::leg_hold): the fit's
+  // target is what the style does to the take, not the take's own performance of another wave.
   EXPECT_GT(closed_takes, closed_walk + 0.03);
   // And the content's contacts are kept, as for any answer at default factors.
   const ContactChangeCounts counts =
