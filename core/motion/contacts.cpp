@@ -1,6 +1,7 @@
 #include "core/motion/contacts.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace motionstyle {
 namespace {
@@ -82,6 +83,30 @@ ContactLabels detect_contacts(const FootJoints& feet, double frame_time,
 ContactLabels detect_contacts(const GlobalPoses& poses, const BodyJoints& body,
                               double frame_time, const ContactThresholds& thresholds) {
   return detect_contacts(foot_joints_from_poses(poses, body), frame_time, thresholds);
+}
+
+ContactLabels resample_contacts(const ContactLabels& labels, double from_frame_time, double to_frame_time,
+                                int frames) {
+  ContactLabels out(static_cast<size_t>(std::max(0, frames)), {0, 0});
+  const int last = static_cast<int>(labels.size()) - 1;
+  if (last < 0) return out;
+  const double ratio = to_frame_time / from_frame_time;  // Old frames per new frame.
+  for (int f = 0; f < frames; ++f) {
+    // The old frames [begin, end) that vote for new frame f.
+    const double centre = f * ratio;
+    int begin = std::clamp(static_cast<int>(std::lround(centre)), 0, last);
+    int end = begin + 1;
+    if (ratio > 1) {
+      begin = std::clamp(static_cast<int>(std::ceil(centre - ratio / 2 - 1e-9)), 0, last);
+      end = std::clamp(static_cast<int>(std::ceil(centre + ratio / 2 - 1e-9)), begin + 1, last + 1);
+    }
+    for (int foot = 0; foot < 2; ++foot) {
+      int down = 0;
+      for (int g = begin; g < end; ++g) down += labels[g][foot];
+      out[f][foot] = 2 * down >= end - begin;
+    }
+  }
+  return out;
 }
 
 std::vector<ContactSegment> contact_segments(const ContactLabels& labels, int foot, int frames) {

@@ -38,6 +38,13 @@ constexpr int kBriefRunFrames = 2;
 // at either end are kept: what lies beyond is not known.
 ContactLabels without_brief_runs(const ContactLabels& labels, int brief = kBriefRunFrames);
 
+// `labels` (one per frame `from_frame_time` seconds apart) on `frames` frames `to_frame_time`
+// apart: each new frame touches where most of the old frames within half a new frame of it do
+// (ties touch), or, from a coarser rate, where the nearest old frame does. A 120 fps capture's
+// stance of 17 frames is four of the model's; its flickers of a frame or two are outvoted.
+ContactLabels resample_contacts(const ContactLabels& labels, double from_frame_time, double to_frame_time,
+                                int frames);
+
 // The runs in which `foot` (0 left, 1 right) touches, over the first `frames` frames of `labels`.
 std::vector<ContactSegment> contact_segments(const ContactLabels& labels, int foot, int frames);
 

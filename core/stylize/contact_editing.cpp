@@ -55,16 +55,6 @@ Result<ContactLabels> requested_contacts(const ContactEditRequest& request, cons
   return wanted;
 }
 
-// The wanted contacts at the model's 30 fps, nearest source frame for each model frame.
-ContactLabels labels_at_model_rate(const ContactLabels& wanted, double source_frame_time, int model_frames) {
-  ContactLabels out(model_frames);
-  const int last = static_cast<int>(wanted.size()) - 1;
-  for (int t = 0; t < model_frames; ++t) {
-    out[t] = wanted[std::clamp(static_cast<int>(std::lround(t * kModelFrameTime / source_frame_time)), 0, last)];
-  }
-  return out;
-}
-
 torch::Tensor as_tensor(const ContactLabels& labels) {
   torch::Tensor out = torch::empty({1, static_cast<int64_t>(labels.size()), 2});
   auto a = out.accessor<float, 3>();
@@ -144,14 +134,13 @@ Result<ContactEditResult> Stylizer::edit_contacts(const ContactEditRequest& requ
   auto prepared = impl_->prepare(request.motion);
   if (!prepared.ok()) return prepared.status().about("motion");
   const PreparedMotion& motion = *prepared.value();
-  auto own = detect_clip_contacts(request.motion.clip, request.motion.names, motion.position_scale,
-                                  motion.model_proportions.get(), &motion.rig.retarget);
+  auto own = detect_clip_contacts(request.motion.clip, request.motion.names, motion.position_scale);
   if (!own.ok()) return own.status();
   auto wanted = requested_contacts(request, own.value());
   if (!wanted.ok()) return wanted.status();
 
   const int frames = motion.frames();
-  const ContactLabels wanted_labels = labels_at_model_rate(wanted.value(), motion.analysis.source_frame_time, frames);
+  const ContactLabels wanted_labels = resample_contacts(wanted.value(), motion.analysis.source_frame_time, kModelFrameTime, frames);
   const torch::Tensor target = as_tensor(wanted_labels);
   const torch::Tensor original = torch::from_blob(const_cast<float*>(motion.hip.data()), {1, frames, 4}).clone();
   std::vector<float> start_values = motion.hip;

@@ -33,6 +33,9 @@ constexpr double kLingeringSpeed = 1.5;
 // 0 at lift-off and touch-down. Foot skating counts a moving foot below 2.5 cm; a real walk's
 // toe clears its floor by 1.5-3 cm at mid-swing.
 constexpr double kEditedSwingArc = 4.0;
+// A swing of the labels to keep, between two stances, shorter than this (frames) is a flicker
+// of the detector (a foot at its speed threshold), and is not lifted when it reads as touching.
+constexpr int kShortestLostSwing = 2;
 // Swings shorter than this (frames) are not arched: a foot lifted for a frame or two between
 // two stances is a flicker of the labels, not a step.
 constexpr int kShortestArchedSwing = 4;
@@ -115,13 +118,16 @@ bool reads_as_contact(const std::vector<Vec3>& tracked, int frames, int joints, 
   return false;
 }
 
-// Lifts the frames of `foot`'s swing before its first stance and after its last, where the
-// clip cuts that swing short and the foot still reads as touching: labels to keep say the foot
-// is in the air there, and a clip that starts (ends) with the foot down has no touch-down
-// (lift-off) at all where the content has one (a bow whose foot settles at frame 3). Inside a
-// swing between two stances the same frames only move a touch-down by a frame or two, which is
-// left alone.
-void lift_open_swings(std::vector<Vec3>* tracked, int frames, int joints, const ContactLabels& planted, int foot,
+// Lifts the swings of `foot`, by the labels, that read as touching throughout, clear of the
+// floor wherever they do: labels to keep say when the foot lifts, and a swing of a few frames
+// between two pinned stances (a walker's shuffle; at a 120 fps capture's rate a lift of 10-20
+// frames is 2-5 of the model's), kept low and slow by the pins' easing, reads as one long
+// stance, its lift-off and touch-down lost. A swing that reads as in the air anywhere is left
+// alone: lifting the rest of it would only move its ends by a frame or two. Before the first
+// stance and after the last, the clip cuts the swing short, and any frame of it may be the
+// touch-down (lift-off) the content has there (a bow whose foot settles at frame 3): every
+// one that reads as touching is lifted.
+void lift_lost_swings(std::vector<Vec3>* tracked, int frames, int joints, const ContactLabels& planted, int foot,
                       const int slots[2], const Floors& floors) {
   const auto touches = [&](int f) { return f < static_cast<int>(planted.size()) && planted[f][foot]; };
   int first = 0, last = frames - 1;
@@ -136,6 +142,15 @@ void lift_open_swings(std::vector<Vec3>* tracked, int frames, int joints, const 
   };
   for (int f = 0; f < first; ++f) lift_if_touching(f);
   for (int f = last + 1; f < frames; ++f) lift_if_touching(f);
+  for (int begin = first; begin <= last; ++begin) {
+    if (touches(begin)) continue;
+    int end = begin;
+    while (!touches(end)) ++end;
+    bool lost = end - begin >= kShortestLostSwing;
+    for (int f = begin; f < end && lost; ++f) lost = reads_as_contact(*tracked, frames, joints, f, slots, floors);
+    for (int f = begin; f < end && lost; ++f) lift_if_touching(f);
+    begin = end;
+  }
   for (int f = 0; f < frames; ++f) {
     for (int j = 0; j < 2; ++j) (*tracked)[static_cast<size_t>(f) * joints + slots[j]].y += lift[f];
   }
@@ -422,7 +437,7 @@ void lock_planted_feet(std::vector<Vec3>* tracked, int frames, const ContactLabe
     if (foot_lengths[foot] > 0) make_foot_rigid(tracked, frames, joints, feet[foot], floors, foot_lengths[foot]);
     lift_touches_beside(tracked, frames, joints, pinned, feet[foot], floors);
     lift_lingering_swing(tracked, frames, joints, planted, foot, feet[foot], floors);
-    if (labels != PlantedLabels::kDecoded) lift_open_swings(tracked, frames, joints, planted, foot, feet[foot], floors);
+    if (labels != PlantedLabels::kDecoded) lift_lost_swings(tracked, frames, joints, planted, foot, feet[foot], floors);
   }
 }
 

@@ -36,8 +36,9 @@ enum class PlantedLabels {
 // foot touching, cut off from the stance by one in the air, is lifted clear, so that no stance
 // reads as two steps. Away from its stances, a foot that lingers low and slow is lifted clear of
 // the floor, so that it takes no step the labels do not.
-// With labels to keep (kKept, kEdited), a swing the clip cuts short at its start or end is
-// lifted clear wherever it reads as touching, so that its touch-down (lift-off) is kept.
+// With labels to keep (kKept, kEdited), a swing of two frames or more that reads as touching
+// throughout, and a swing the clip cuts short at its start or end, are lifted clear wherever
+// they read as touching, so that their lift-off and touch-down are kept.
 // With `foot_lengths` ({left, right}, model cm; 0 for as decoded), each foot is then made rigid
 // at that length from ankle to toe, as the skeleton will write it: the lower joint holds and the
 // other moves along the foot, so that a heel rising off a planted toe pivots on it.

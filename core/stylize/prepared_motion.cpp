@@ -76,8 +76,15 @@ Result<std::shared_ptr<const PreparedMotion>> prepare_motion(const Clip& clip, c
   auto analysis = analyse_clip(clip, names, {}, scale, scaling.proportions.get(), &retarget);
   if (!analysis.ok()) return analysis.status();
 
+  // The contacts the answer keeps are those of the clip as it is, read at its own rate: a
+  // 120 fps walk's short stances, read again on the clip resampled to 30 fps, fall under
+  // detection's speed threshold or merge.
+  auto own_contacts = detect_clip_contacts(clip, names, scale);
+  if (!own_contacts.ok()) return own_contacts.status();
+  ClipAnalysis& read = analysis.value();
+  read.contacts = resample_contacts(own_contacts.value(), clip.frame_time, read.clip.frame_time, read.poses.frames);
   RigReading rig{std::move(retarget)};
-  set_floor_shifts(analysis.value(), scale, &rig);
+  set_floor_shifts(read, scale, &rig);
   for (int side = 0; side < 2; ++side) {
     rig.model_thigh_offset[side] = scaling.proportions->offset[feature_slot(side == 0 ? "UpperLeg_L" : "UpperLeg_R")];
   }
@@ -116,15 +123,13 @@ std::vector<float> normalised_hip(const HipVelocity& hip, const std::vector<floa
   return out;
 }
 
-Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale,
-                                           const RigProportions* model_proportions,
-                                           const RestPoseRetarget* retarget) {
+Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale) {
   auto body = BodyJoints::Resolve(*clip.skeleton, names);
   if (!body.ok()) return body.status();
-  auto poses = model_view_poses(clip, names, position_scale, model_proportions, retarget);
-  if (!poses.ok()) return poses.status();
-  walk_off_treadmill(&poses.value(), body.value(), clip.frame_time);
-  return detect_contacts(poses.value(), body.value(), clip.frame_time);
+  GlobalPoses poses = forward_kinematics(clip);
+  for (Vec3& p : poses.positions) p = p * position_scale;
+  walk_off_treadmill(&poses, body.value(), clip.frame_time);
+  return detect_contacts(poses, body.value(), clip.frame_time);
 }
 
 }  // namespace motionstyle

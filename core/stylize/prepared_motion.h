@@ -45,11 +45,11 @@ Result<std::shared_ptr<const PreparedMotion>> prepare_motion(const Clip& clip, c
 HipVelocity hip_from_normalised(const std::vector<float>& hip, const std::vector<float>& hip_scale);
 std::vector<float> normalised_hip(const HipVelocity& hip, const std::vector<float>& hip_scale);
 
-// Contacts of a clip at its own frame rate, with positions at the model's size (and on the
-// model's proportions, where given), as prepare_motion sees them: an in-place cycle's read off
-// its belt.
-Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale,
-                                           const RigProportions* model_proportions = nullptr,
-                                           const RestPoseRetarget* retarget = nullptr);
+// Contacts of a clip as its file has them: at its own frame rate, on its own bones, positions
+// at the model's size; an in-place cycle's read off its belt. These are the contacts an answer
+// keeps (prepare_motion samples them to the model's frames): on the model's bone lengths a
+// rig's feet sit otherwise near detection's thresholds, and a CMU walk read there lost a
+// stance in eight of its own.
+Result<ContactLabels> detect_clip_contacts(const Clip& clip, const JointNameMap& names, double position_scale);
 
 }  // namespace motionstyle

@@ -919,8 +919,7 @@ Result<ContactLabels> Stylizer::contacts(const MotionInput& motion, const Prepar
       static_cast<int>(a.contacts.size()) == motion.clip.frames) {
     return a.contacts;
   }
-  return detect_clip_contacts(motion.clip, motion.names, prepared.position_scale, prepared.model_proportions.get(),
-                              &prepared.rig.retarget);
+  return detect_clip_contacts(motion.clip, motion.names, prepared.position_scale);
 }
 
 Result<ContactLabels> Stylizer::hip_contacts(const MotionInput& motion) const {

@@ -206,8 +206,7 @@ Result<StylizedMotion> Stylizer::Impl::finish(const PreparedMotion& input, const
   for (double v : out.clip.values) {
     if (!std::isfinite(v)) return Status::Error(ErrorCode::kInternal, "", "the model produced non-finite values");
   }
-  auto contacts = detect_clip_contacts(out.clip, input.names, input.position_scale, input.model_proportions.get(),
-                                       &input.rig.retarget);
+  auto contacts = detect_clip_contacts(out.clip, input.names, input.position_scale);
   if (!contacts.ok()) return contacts.status();
   out.contacts = std::move(contacts.value());
   return out;

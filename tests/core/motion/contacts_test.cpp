@@ -105,6 +105,20 @@ TEST(Contacts, ThresholdsAreRateIndependent) {
   EXPECT_NEAR(at_60, at_30, 0.05);
 }
 
+TEST(Contacts, ResampledLabelsKeepStancesAndOutvoteFlicker) {
+  // 120 fps to 30: each new frame takes the majority of the four old frames about it, ties
+  // touching. A stance of 17 frames is five of the model's, a lift of 9 two; a gap of one frame
+  // is outvoted.
+  const std::string at_120 = "........#################.........########.#####################........";
+  EXPECT_EQ(left_of(resample_contacts(labels_of(at_120), 1.0 / 120, 1.0 / 30, 19)), "..#####..########..");
+  // The same rate: the labels as they are. A coarser rate (10 fps to 30): the nearest frame.
+  EXPECT_EQ(left_of(resample_contacts(labels_of(at_120), 1.0 / 30, 1.0 / 30, 20)), at_120.substr(0, 20));
+  EXPECT_EQ(left_of(resample_contacts(labels_of("..##.."), 0.1, 1.0 / 30, 16)), ".....######.....");
+  // Past the last old frame, the last one holds; no labels give no contacts.
+  EXPECT_EQ(left_of(resample_contacts(labels_of("##"), 1.0 / 30, 1.0 / 30, 4)), "####");
+  EXPECT_EQ(left_of(resample_contacts({}, 1.0 / 30, 1.0 / 30, 3)), "...");
+}
+
 TEST(Contacts, SegmentsAreTheRunsOfOneFoot) {
   const ContactLabels labels = {{1, 0}, {1, 0}, {0, 1}, {1, 1}, {1, 1}, {0, 0}, {1, 0}};
   const auto left = contact_segments(labels, 0, 7);

@@ -170,8 +170,7 @@ TEST(Contacts, APreparedClipAnswersAsTheClipDoesAtAnyRate) {
     ASSERT_TRUE(prepared.ok()) << prepared.message();
     auto contacts = stylizer.contacts(motion, *prepared.value());
     ASSERT_TRUE(contacts.ok()) << contacts.message();
-    EXPECT_EQ(contacts.value(), detect_clip_contacts(clip, {}, prepared.value()->position_scale,
-                                                       prepared.value()->model_proportions.get()).value());
+    EXPECT_EQ(contacts.value(), detect_clip_contacts(clip, {}, prepared.value()->position_scale).value());
     const ContactLabels from_hip = stylizer.hip_contacts(*prepared.value());
     ASSERT_EQ(from_hip.size(), static_cast<size_t>(clip.frames));
     int agree = 0;

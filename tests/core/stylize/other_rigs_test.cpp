@@ -131,13 +131,17 @@ TEST(OtherRigs, ARealCmuWalkKeepsItsContactsFloorAndPath) {
     EXPECT_EQ(out.frames, cmu.clip.frames);
     EXPECT_DOUBLE_EQ(out.frame_time, cmu.clip.frame_time);
     const ClipAnalysis in = analyse_clip(cmu.clip, cmu.names).value(), answer = analyse_clip(out, cmu.names).value();
-    // Matched within 0.1 s, as `motionstyle metrics` matches them (12 frames at 120 fps).
-    const ContactChangeCounts counts =
-        count_contact_changes(answer.contacts, in.contacts, contact_change_tolerance(cmu.clip.frame_time));
-    // Measured 0.94-1.00 / 0.86-0.95: the misses are the input's flickers of a frame or three (a
-    // foot at the detector's speed threshold), which the written feet do not repeat.
+    // Read at the file's own 120 fps, and matched within 0.1 s (12 frames), as `motionstyle
+    // metrics` reads and matches them.
+    const ContactChangeCounts counts = count_contact_changes(detect_clip_contacts(out, cmu.names, 1.0).value(),
+                                                             detect_clip_contacts(cmu.clip, cmu.names, 1.0).value(),
+                                                             contact_change_tolerance(cmu.clip.frame_time));
+    std::printf("contacts P/R %.3f/%.3f, path %.1f%% of %.0f cm\n", counts.precision(), counts.recall(),
+                100 * trajectory_error(answer.root, in.root).xz_cm / path_length(in.root), path_length(in.root));
+    // Measured 1.00 / 0.88 (131_01) and 1.00 / 0.96 (131_02). 131_01's misses are stances and
+    // lifts of 2-5 frames (17-42 ms), shorter than one of the model's frames.
     EXPECT_GE(counts.precision(), 0.9);
-    EXPECT_GE(counts.recall(), 0.82);
+    EXPECT_GE(counts.recall(), 0.86);
     EXPECT_NEAR(feet_floor(answer), feet_floor(in), 1.0);
     EXPECT_LT(trajectory_error(answer.root, in.root).xz_cm, 0.06 * path_length(in.root));
     // The trunk stands as the input's does (it lay ~100 degrees over before the rest pose was
