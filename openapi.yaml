@@ -359,7 +359,7 @@ paths:
               200-against-a-reference: {externalValue: 'proto/examples/metrics.200.against-a-reference.json'}
       responses:
         '200':
-          description: contact_precision, contact_recall (against the reference's contacts, else against f_delta of the motion's own hip velocity), foot_skating, trajectory_xz_cm and trajectory_angle (with a reference), style {predicted, scores, matches?}, and for plots contacts (per frame, [left, right]) and hip_velocity (per frame at 30 fps, [x left, y up, z forward] in cm/frame).
+          description: contact_precision, contact_recall (against the reference's contacts, else against f_delta of the motion's own hip velocity), foot_skating, trajectory_xz_cm and trajectory_angle (with a reference), style {predicted, scores, matches?}, and for plots contacts (per frame, [left, right]) and hip_velocity (per frame at 30 fps, [x left, y up, z forward] in cm/frame). Contacts are read at the clip's own frame rate. A game loop shorter than the 1 s other clips need (0.5 s or longer, its last pose meeting its first, unless its loop is false) is measured with its cycle played over, as /transfer restyles it: measured_as_loop {cycles, cycle_frames} says so, and contacts and hip_velocity are one cycle's, on the clip's own frames.
           headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
           content:
             application/json:

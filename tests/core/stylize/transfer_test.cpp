@@ -2,9 +2,12 @@
 
 #include <algorithm>
 
+#include <nlohmann/json.hpp>
+
 #include "core/evaluation/proportions.h"
 #include "core/metrics/foot_skating.h"
 #include "core/motion/resample.h"
+#include "core/stylize/quality_report.h"
 #include "stylizer_test_support.h"
 
 namespace motionstyle::testing {
@@ -373,6 +376,34 @@ TEST(Transfer, AGameLoopShorterThanASecondIsRestyledAsALoop) {
     std::printf("seam: as a loop %.2f cm, as a clip %.2f cm\n", seam(out), seam(plain.value().clip));
     EXPECT_GT(seam(plain.value().clip), 2 * seam(out));
   }
+}
+
+TEST(Transfer, AGameLoopShorterThanASecondIsMeasuredAsItPlays) {
+  // POST /metrics and `motionstyle metrics` on a loop under the model's shortest clip: read with
+  // its cycle played over, the figures of one cycle reported on the loop's own frames.
+  Clip loop = game_walk_loop(false);
+  loop.frame_time = 1.0 / 36;  // Its 34 frames in 0.92 s.
+  ASSERT_LT(loop.frames * loop.frame_time, kMinClipSeconds);
+  TransferRequest request{{loop, {}}, {std::nullopt, "elderly"}, std::nullopt, std::nullopt, {}, 1.0};
+  auto answer = bundled_stylizer().transfer(request);
+  ASSERT_TRUE(answer.ok()) << answer.message();
+  auto report = quality_report(bundled_stylizer(), {answer.value().clip, {}}, MotionInput{loop, {}}, "");
+  ASSERT_TRUE(report.ok()) << report.message();
+  const nlohmann::json& r = report.value();
+  EXPECT_GE(r.at("measured_as_loop").at("cycles").get<int>(), 3);
+  EXPECT_EQ(r.at("frames").get<int>(), loop.frames);
+  EXPECT_EQ(r.at("contacts").size(), static_cast<size_t>(loop.frames));
+  EXPECT_GE(r.at("contact_precision").get<double>(), 0.9);
+  EXPECT_GE(r.at("contact_recall").get<double>(), 0.9);
+  // A clip as short that does not loop is still refused, and so is a loop told it is not one.
+  Clip cut = load_sample(kWalk);
+  cut.frames = 25;  // Three quarters of a stride.
+  cut.frame_time = loop.frame_time;
+  cut.values.resize(static_cast<size_t>(cut.frames) * cut.stride());
+  auto refused = quality_report(bundled_stylizer(), {cut, {}}, std::nullopt, "");
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("too short"), std::string::npos) << refused.message();
+  EXPECT_FALSE(quality_report(bundled_stylizer(), {loop, {}, LoopMode::kNotLoop}, std::nullopt, "").ok());
 }
 
 }  // namespace
