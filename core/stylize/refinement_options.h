@@ -31,9 +31,10 @@ struct RefinementOptions {
   // each statistic varies between styles). The foot lock pins the feet after the fit either
   // way; held harder, the legs also hold back the trunk and arms that share their latent.
   // Dataset 1's thirteen names by their own set's judge (191 answers): 0.53 at 1, 0.57 at 0.6,
-  // 0.61 at 0.3, 0.59 at 0.1; but at 0.3 a standing wave's legs wander as its arms are fitted,
-  // and a wave fitted toward angry's wave comes no nearer it than the network's answer (0.31
-  // of the distance closed against 0.32; 0.38 at 0.6). docs/EVALUATION.md, sixteenth session.
+  // 0.61 at 0.3, 0.59 at 0.1; but at 0.3 a wave fitted toward angry's wave gives up part of
+  // its waving hand's range and comes no nearer that wave than the network's answer (0.31 of
+  // the distance closed against 0.32; 0.38 at 0.6), its legs nearer it than at 0.6.
+  // docs/EVALUATION.md, sixteenth and seventeenth sessions.
   double leg_hold = 0.6;
   // The fit's strength by the joints' mean pull (same_motion): none at or below
   // other_motion_pull, full at or above same_motion_pull. Clips of one motion (walks by two
