@@ -97,7 +97,9 @@ struct Runner {
 std::optional<Runner> open_runner(const std::string& command, Arguments& a) {
   Runner r;
   r.command = command;
-  const int threads = static_cast<int>(a.number("--threads", 2));
+  // One intra-op thread by default, as the server's workers run: two were slower on two cores
+  // (a 9 s walk with a style clip, fitted, 13.4 s against 5.5 s; by name 1.0 s against 0.8 s).
+  const int threads = static_cast<int>(a.number("--threads", 1));
   RetryPolicy retry;
   retry.retries = static_cast<int>(a.number("--retries", retry.retries));
   const double timeout = a.number("--timeout", 600);
