@@ -481,7 +481,7 @@ paths:
       summary: 'The named style clips bundled with the model, for {"style": {"name": ...}}.'
       responses:
         '200':
-          description: 'styles: [{name, seconds, learnt}]. learnt: whether the networks were trained on the style; the others are styles by example (bundled clips of several motions; each answer is fitted toward the one whose motion is most like that of the content, as a style clip is: slower, about 0.6 s more per 3 s of content on one core). seconds: the length of its walk.'
+          description: 'styles: [{name, seconds, learnt}]. learnt: whether the networks were trained on the style; the others are styles by example (bundled clips of several motions; each answer is fitted toward the one whose motion is most like that of the content, as a style clip is: slower, about 1.5 s more per 3 s of content on one core). seconds: the length of its walk.'
           headers: {X-Request-Id: {$ref: '#/components/headers/X-Request-Id'}}
           content:
             application/json: {schema: {type: object, required: [styles]}}

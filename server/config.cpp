@@ -38,7 +38,7 @@ const char* kServerUsage =
     "  average, bench/RESULTS.md); auto takes bf16 where the CPU has it natively.\n"
     "  refine-steps: default 120; where the style is given as a clip of the same kind of motion as\n"
     "  the content, the answer's posture is fitted toward that clip's for this many steps (a clip\n"
-    "  of a style the model never learnt then acts; about 0.6 s more per 3 s clip); 0: off.\n";
+    "  of a style the model never learnt then acts; about 1.5 s more per 3 s clip); 0: off.\n";
 
 namespace {
 

@@ -5,8 +5,9 @@
 namespace motionstyle {
 
 // The server's and the client's default steps: clips of a style the networks never learnt
-// close 0.42 of the posture distance to the clip (0.22 without), at about 0.6 s more per 3 s
-// clip on one core (docs/EVALUATION.md). The engine's own default is 0 (off).
+// close 0.42 of the posture distance to the clip (0.22 without), at about 1.5 s more per 3 s
+// clip on one core (docs/EVALUATION.md; 240 steps close 0.43 and read dataset 1's names by
+// example better, at twice that). The engine's own default is 0 (off).
 constexpr int kDefaultRefineSteps = 120;
 
 struct RefinementOptions {
